@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(surecover VERSION 0.1.0 LANGUAGES CXX)
+
+# Purpose: top-level build. Targets are split by dependency (see docs/ARCHITECTURE.md):
+#   surecover_planner  Boost.Geometry + Eigen only, no I/O
+#   surecover_sim      independent disk simulator, no planner code
+#   surecover_io       readers/writers (yaml-cpp, nlohmann-json) around the planner
+#   surecover          the command-line tool (CLI11)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SURECOVER_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SURECOVER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(Boost 1.74 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+if(NOT TARGET yaml-cpp::yaml-cpp)
+  add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)   # yaml-cpp 0.7 exports only `yaml-cpp`
+endif()
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(Threads REQUIRED)
+
+include(cmake/SurecoverTargets.cmake)
+
+add_subdirectory(src)
+
+if(SURECOVER_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,35 @@
+# Purpose: one helper per target kind so warnings, determinism and sanitizer flags live in one place.
+
+# Flags every surecover target gets. -ffp-contract=off keeps floating point identical across
+# compilers' fused-multiply-add choices, so outputs are byte-identical everywhere.
+function(surecover_common_options target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter
+                                           -Wno-maybe-uninitialized  # GCC 12 false positives in Eigen/Boost.Geometry
+                                           -ffp-contract=off)
+  if(SURECOVER_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+# surecover_library(NAME SOURCES a.cpp ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
+function(surecover_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  surecover_common_options(${name})
+endfunction()
+
+# surecover_test(NAME SOURCES a_test.cpp ... DEPS ...): a GoogleTest binary registered with CTest.
+function(surecover_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE
+    SURECOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SURECOVER_BINARY="$<TARGET_FILE:surecover>")
+  surecover_common_options(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()

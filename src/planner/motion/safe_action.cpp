@@ -1,0 +1,149 @@
+// Purpose: the safe-action test of Section IV with exact segment and arc predicates.
+#include "planner/motion/safe_action.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace surecover {
+namespace {
+
+// Half-planes of a convex counter-clockwise polygon shrunk by `margin`: n.x >= c.
+struct HalfPlane {
+  Vec2 n;
+  double c;
+  bool contains(const Vec2& x) const { return n.dot(x) >= c; }
+};
+
+std::vector<HalfPlane> shrunk_half_planes(const Vec2* corners, int count, double margin) {
+  std::vector<HalfPlane> planes;
+  for (int i = 0; i < count; ++i) {
+    const Vec2& a = corners[i];
+    const Vec2& b = corners[(i + 1) % count];
+    const Vec2 e = b - a;
+    const double len = e.norm();
+    if (len <= margin) continue;  // a degenerate side (p == q) bounds nothing
+    const Vec2 n = left_normal(e) / len;
+    planes.push_back({n, n.dot(a) + margin});
+  }
+  return planes;
+}
+
+bool inside(const std::vector<HalfPlane>& planes, const Vec2& x) {
+  return std::all_of(planes.begin(), planes.end(), [&](const HalfPlane& h) { return h.contains(x); });
+}
+
+// Cyrus-Beck: does segment [a, b] meet the intersection of the half-planes?
+bool segment_meets(const std::vector<HalfPlane>& planes, const Vec2& a, const Vec2& b) {
+  double t0 = 0.0;
+  double t1 = 1.0;
+  const Vec2 d = b - a;
+  for (const HalfPlane& h : planes) {
+    const double num = h.c - h.n.dot(a);  // need n.(a + t d) >= c
+    const double den = h.n.dot(d);
+    if (den == 0.0) {
+      if (num > 0.0) return false;
+      continue;
+    }
+    const double t = num / den;
+    if (den > 0.0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+// Does the arc meet the intersection of the half-planes (a convex polygon)? Either an end
+// point is inside, or the arc crosses one of the polygon's sides.
+bool arc_meets(const std::vector<HalfPlane>& planes, const Arc& arc) {
+  if (inside(planes, arc.first()) || inside(planes, arc.last())) return true;
+  // Intersect the circle with each boundary line, keep points inside all other planes.
+  for (std::size_t i = 0; i < planes.size(); ++i) {
+    const HalfPlane& h = planes[i];
+    const double dist = h.n.dot(arc.centre) - h.c;  // signed distance of the centre
+    if (std::abs(dist) > arc.radius) continue;
+    const double half = std::sqrt(arc.radius * arc.radius - dist * dist);
+    const Vec2 foot = arc.centre - dist * h.n;
+    const Vec2 along = left_normal(h.n);
+    for (const double s : {-half, half}) {
+      const Vec2 x = foot + s * along;
+      if (!arc.contains_angle(angle_of(x - arc.centre), 0.0)) continue;
+      bool ok = true;
+      for (std::size_t j = 0; j < planes.size() && ok; ++j)
+        if (j != i && !planes[j].contains(x)) ok = false;
+      if (ok) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+bool region_is_clear(const RayShooter& rays, const Vec2* corners, int count, double margin,
+                     int skip_a, int skip_b) {
+  const std::vector<HalfPlane> planes = shrunk_half_planes(corners, count, margin);
+  if (planes.size() < 3) return true;  // degenerate polygon: no interior to meet
+  Vec2 lo = corners[0];
+  Vec2 hi = corners[0];
+  for (int i = 1; i < count; ++i) {
+    lo = lo.cwiseMin(corners[i]);
+    hi = hi.cwiseMax(corners[i]);
+  }
+  thread_local std::vector<PrimitiveRef> near;
+  near.clear();
+  rays.primitives_near(lo, hi, near);
+  const ConfigurationSpace& cs = rays.cspace();
+  for (const PrimitiveRef& ref : near) {
+    if (ref.is_face()) {
+      if (ref.index == skip_a || ref.index == skip_b) continue;
+      const Face& f = cs.faces()[static_cast<std::size_t>(ref.index)];
+      if (segment_meets(planes, f.a, f.b)) return false;
+    } else if (arc_meets(planes, cs.arcs()[static_cast<std::size_t>(ref.index)])) {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::optional<Transition> next_possible_states(const RayShooter& rays, const StateSegment& from,
+                                               double u, double theta_max) {
+  const double lo_heading = u - theta_max;
+  const double hi_heading = u + theta_max;
+  // Both extremal headings (and so all between) must point strictly into C.
+  constexpr double kMinSine = 1e-9;
+  if (direction(lo_heading).dot(from.inward) <= kMinSine ||
+      direction(hi_heading).dot(from.inward) <= kMinSine)
+    return std::nullopt;
+
+  const auto hit_p = rays.shoot(from.q, lo_heading);
+  const auto hit_q = rays.shoot(from.p, hi_heading);
+  if (!hit_p || !hit_q) return std::nullopt;
+  if (!hit_p->primitive.is_face() || !(hit_p->primitive == hit_q->primitive)) return std::nullopt;
+  const int face = hit_p->primitive.index;
+  if (face == from.face) return std::nullopt;
+
+  const ConfigurationSpace& cs = rays.cspace();
+  const Face& g = cs.faces()[static_cast<std::size_t>(face)];
+  const Vec2 gdir = g.unit();
+  const Vec2 p2 = hit_p->point;
+  const Vec2 q2 = hit_q->point;
+  const double tol = cs.tolerance();
+  // Ordering along the landing face (p' first) and both start points on its inner side.
+  if (gdir.dot(q2 - p2) < -tol) return std::nullopt;
+  if (cross(gdir, from.p - g.a) < -tol || cross(gdir, from.q - g.a) < -tol) return std::nullopt;
+
+  // Quadrilateral p, q', p', q is counter-clockwise for a proper step; check convexity.
+  const std::array<Vec2, 4> quad = {from.p, from.q, p2, q2};  // CCW order: p, q, p', q'
+  for (int i = 0; i < 4; ++i) {
+    const Vec2& a = quad[static_cast<std::size_t>(i)];
+    const Vec2& b = quad[static_cast<std::size_t>((i + 1) % 4)];
+    const Vec2& c = quad[static_cast<std::size_t>((i + 2) % 4)];
+    if (cross(b - a, c - b) < -tol * std::max(1.0, (b - a).norm() + (c - b).norm()))
+      return std::nullopt;
+  }
+  if (!region_is_clear(rays, quad.data(), 4, tol, from.face, face)) return std::nullopt;
+  return Transition{p2, q2, face};
+}
+
+}  // namespace surecover

@@ -1,0 +1,32 @@
+// Purpose: segment layers (Section VI-A) and their placement along the faces of dC.
+#pragma once
+
+#include "planner/cspace/configuration_space.h"
+
+#include <vector>
+
+namespace surecover {
+
+struct Layer {
+  double length = 1.0;      // l: segment length, metres (> 0)
+  double max_offset = 0.5;  // o_max: largest spacing between segment starts, metres (> 0)
+};
+
+// Table I of the paper.
+std::vector<Layer> table_one_layers();
+
+// A graph node: possible states [p, q] on face `face`, p -> q along the face's direction.
+struct Node {
+  Vec2 p;
+  Vec2 q;
+  int face = -1;
+  int layer = -1;
+  double start = 0.0;  // arc length of p from the face's start, metres
+};
+
+// Places every layer on every face at least as long as the layer: starts spaced
+// o = (l_f - l) / ceil((l_f - l) / o_max) so the last segment ends at the face's end.
+// Nodes come face by face, then layer by layer, then along the face.
+std::vector<Node> place_layers(const ConfigurationSpace& cspace, const std::vector<Layer>& layers);
+
+}  // namespace surecover

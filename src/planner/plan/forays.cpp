@@ -1,0 +1,34 @@
+// Purpose: the foray loop of Algorithm 1.
+#include "planner/plan/forays.h"
+
+namespace surecover {
+
+ForayPlan plan_forays(const SegmentGraph& graph, const Reachability& reach,
+                      const EdgeRegions& regions, CoverageTracker& tracker) {
+  ForayPlan plan;
+  const auto& edges = graph.edges();
+  std::vector<bool> crossed(edges.size(), false);
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    if (crossed[e]) continue;
+    const Edge& edge = edges[e];
+    if (!reach.from_start(edge.source) || !reach.to_start(edge.target)) continue;
+    if (!tracker.adds_coverage(regions.step(e))) continue;
+
+    std::vector<std::size_t> foray = reach.path_from_start(edge.source);
+    foray.push_back(e);
+    const std::vector<std::size_t> back = reach.path_to_start(edge.target);
+    foray.insert(foray.end(), back.begin(), back.end());
+    for (const std::size_t f : foray) {
+      plan.steps.push_back(f);
+      if (crossed[f]) continue;
+      crossed[f] = true;
+      ++plan.edges_crossed;
+      tracker.add(regions.step(f), regions.polygon(f));
+      ++plan.regions_built;
+    }
+    ++plan.forays;
+  }
+  return plan;
+}
+
+}  // namespace surecover

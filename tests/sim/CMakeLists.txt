@@ -1,0 +1,1 @@
+surecover_test(sim_test SOURCES disk_simulator_test.cpp plan_validator_test.cpp DEPS surecover_sim)

@@ -1,0 +1,5 @@
+# Purpose: the modules, in the order data flows through them (docs/ARCHITECTURE.md).
+add_subdirectory(planner)
+add_subdirectory(sim)
+add_subdirectory(io)
+add_subdirectory(cli)

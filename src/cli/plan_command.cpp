@@ -1,0 +1,110 @@
+// Purpose: the plan subcommand: read a map, plan, write the output contract, print a summary.
+#include "cli/plan_command.h"
+
+#include "cli/exit_codes.h"
+#include "io/input_error.h"
+#include "io/map_reader.h"
+#include "io/plan_writer.h"
+#include "planner/plan/planner.h"
+
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include <sstream>
+#include <thread>
+
+namespace surecover::cli {
+namespace {
+
+struct PlanArgs {
+  std::string map;
+  double theta_max_deg = 0.0;
+  std::string out;
+  double radius = 0.3;
+  std::string start;
+  bool reference = false;
+  double min_gain = 1e-4;
+  int points_per_circle = 64;
+  int threads = 0;
+  std::vector<std::string> layers;
+};
+
+// "X,Y" -> point; throws io::InputError naming the option.
+Vec2 parse_point(const std::string& text, const std::string& option) {
+  std::istringstream in(text);
+  double x = 0, y = 0;
+  char comma = 0;
+  if (!(in >> x >> comma >> y) || comma != ',' || !(in >> std::ws).eof())
+    throw io::InputError(option + ": expected X,Y in metres, got '" + text + "'");
+  return {x, y};
+}
+
+Layer parse_layer(const std::string& text) {
+  std::istringstream in(text);
+  Layer l;
+  char colon = 0;
+  if (!(in >> l.length >> colon >> l.max_offset) || colon != ':' || !(in >> std::ws).eof())
+    throw io::InputError("--layer: expected LENGTH:MAX_OFFSET in metres, got '" + text + "'");
+  return l;
+}
+
+int run_plan(const PlanArgs& args) {
+  try {
+    const io::MapFile map = io::read_map(args.map);
+    PlannerOptions options;
+    options.robot_radius = args.radius;
+    options.theta_max = args.theta_max_deg * std::numbers::pi / 180.0;
+    options.reference = args.reference;
+    options.min_gain = args.min_gain;
+    options.points_per_circle = args.points_per_circle;
+    options.threads = args.threads > 0 ? args.threads
+                                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    if (!args.layers.empty()) {
+      options.layers.clear();
+      for (const std::string& l : args.layers) options.layers.push_back(parse_layer(l));
+    }
+    if (!args.start.empty()) options.start = parse_point(args.start, "--start");
+    else options.start = map.start;
+    if (!(args.theta_max_deg > 0.0 && args.theta_max_deg < 90.0))
+      throw io::InputError("--theta-max: must be in (0, 90) degrees, got " + std::to_string(args.theta_max_deg));
+    PlanResult result;
+    try {
+      result = plan_coverage(map.environment, options);
+    } catch (const GeometryError& e) {
+      throw io::InputError(args.map + ": " + e.what());
+    }
+    io::write_plan_outputs(args.out, map.name, map.environment, options, result);
+    std::cout << map.name << " theta_max " << args.theta_max_deg << " deg: coverage "
+              << result.coverage_ratio << " (" << result.ccr_area << " of " << result.free_area
+              << " m^2, envelope " << result.envelope_area / result.free_area << "), "
+              << result.nodes << " nodes, " << result.edges << " edges, " << result.steps.size()
+              << " steps, " << result.timings_s.at("total") << " s -> " << args.out << "\n";
+    return kExitOk;
+  } catch (const io::InputError& e) {
+    std::cerr << "surecover plan: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "surecover plan: error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<PlanArgs>();
+  CLI::App* cmd = app.add_subcommand("plan", "Plan guaranteed coverage of one map at one error bound");
+  cmd->add_option("map", args->map, "Map file (.yaml map format or .wkt)")->required();
+  cmd->add_option("--theta-max", args->theta_max_deg, "Heading error bound, degrees (0 < theta < 90)")->required();
+  cmd->add_option("--out", args->out, "Output directory (plan.json, ccr.wkt, ccr.geojson, envelope.wkt)")->required();
+  cmd->add_option("--radius", args->radius, "Robot radius rho, metres")->capture_default_str();
+  cmd->add_option("--start", args->start, "Known start X,Y on the boundary of C (default: the map's start, else chosen)");
+  cmd->add_flag("--reference", args->reference, "Use the paper's literal variant (Floyd-Warshall, edge-by-edge union)");
+  cmd->add_option("--min-gain", args->min_gain, "Area an edge must add to the CCR to be crossed, m^2")->capture_default_str();
+  cmd->add_option("--points-per-circle", args->points_per_circle, "Vertices of a full circle in stadium polygons")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)");
+  cmd->add_option("--layer", args->layers, "Segment layer LENGTH:MAX_OFFSET, repeatable (default: Table I)");
+  cmd->callback([args, &exit_code] { exit_code = run_plan(*args); });
+}
+
+}  // namespace surecover::cli

@@ -38,8 +38,11 @@ Polygon polygon_from_wkt(const std::string& text) {
   // environment normalises orientation and closure itself.
   using OpenPolygon = boost::geometry::model::polygon<bgx::Point, false, false>;
   OpenPolygon parsed;
+  const auto first = text.find_first_not_of(" \t\r\n");
+  const auto last = text.find_last_not_of(" \t\r\n");
+  const std::string trimmed = first == std::string::npos ? "" : text.substr(first, last - first + 1);
   try {
-    boost::geometry::read_wkt(text, parsed);
+    boost::geometry::read_wkt(trimmed, parsed);
   } catch (const std::exception& e) {
     throw std::runtime_error(std::string("malformed WKT: ") + e.what());
   }

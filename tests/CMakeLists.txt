@@ -1,0 +1,5 @@
+# Purpose: tests mirror the source tree, one test file per module.
+add_subdirectory(sim)
+add_subdirectory(planner)
+add_subdirectory(io)
+add_subdirectory(cli)

@@ -1,0 +1,6 @@
+# One test file per planner module; the simulation test runs plans through src/sim.
+surecover_test(planner_test
+  SOURCES environment_test.cpp configuration_space_test.cpp
+  DEPS surecover_io)
+surecover_test(planner_simulation_test SOURCES plan_simulation_test.cpp
+  DEPS surecover_io surecover_sim)

@@ -1,0 +1,177 @@
+// Purpose: Theorem 1 regions against brute-force sampled trajectories, inscribed stadia,
+// the coverage grid and the Theorem-2 envelope (planner/coverage/).
+#include "planner/coverage/certainly_covered.h"
+#include "planner/coverage/coverage_grid.h"
+#include "planner/coverage/envelope.h"
+#include "planner/coverage/region_union.h"
+#include "planner/coverage/stadium.h"
+
+#include "io/map_reader.h"
+#include "support/claimed_plan.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace surecover {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+constexpr double kRho = 0.3;
+
+bool inside(const Polygon& poly, const Vec2& x) {  // even-odd, test-local
+  bool in = false;
+  const auto ring_test = [&](const Ring& r) {
+    for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++)
+      if ((r[i].y() > x.y()) != (r[j].y() > x.y()) &&
+          x.x() < (r[j].x() - r[i].x()) * (x.y() - r[i].y()) / (r[j].y() - r[i].y()) + r[i].x())
+        in = !in;
+  };
+  ring_test(poly.outer);
+  for (const Ring& h : poly.holes) ring_test(h);
+  return in;
+}
+
+TEST(Stadium, IsInscribedInTheTrueStadium) {
+  const Vec2 a(1, 2), b(4, 3);
+  const Ring ring = inscribed_stadium(a, b, kRho, 64);
+  for (const Vec2& v : ring) EXPECT_NEAR(distance_to_segment(v, a, b), kRho, 1e-12);
+  const double exact = 2 * kRho * (b - a).norm() + std::numbers::pi * kRho * kRho;
+  EXPECT_LT(signed_area(ring), exact);
+  EXPECT_GT(signed_area(ring), 0.995 * exact);
+  // A degenerate stadium is a disk.
+  EXPECT_NEAR(signed_area(inscribed_stadium(a, a, kRho, 64)), 64 * 0.5 * kRho * kRho * std::sin(2 * std::numbers::pi / 64), 1e-12);
+}
+
+// A step straight up a room: trajectories start anywhere on [p, q] (y = 0.3) with any
+// heading error, and end on the top face y = top.
+struct StraightStep {
+  double x0 = 4.0, x1 = 4.3, top = 4.7, theta = 1 * kDeg;
+  Vec2 p() const { return {x0, 0.3}; }
+  Vec2 q() const { return {x1, 0.3}; }
+  double rise() const { return top - 0.3; }
+  Vec2 p2() const { return {x1 + rise() * std::tan(theta), top}; }
+  Vec2 q2() const { return {x0 - rise() * std::tan(theta), top}; }
+  // Brute force: within rho of each of n x n sampled trajectories.
+  bool covered_by_all(const Vec2& x, int n) const {
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const double s = x0 + (x1 - x0) * i / (n - 1);
+        const double e = -theta + 2 * theta * j / (n - 1);
+        const Vec2 a(s, 0.3), b(s - rise() * std::tan(e), top);
+        if (distance_to_segment(x, a, b) > kRho) return false;
+      }
+    return true;
+  }
+};
+
+TEST(CertainlyCovered, MatchesBruteForceIntersectionOfTrajectories) {
+  for (const StraightStep step : {StraightStep{}, StraightStep{4.0, 4.1, 2.0, 3 * kDeg},
+                                  StraightStep{3.0, 3.0, 6.0, 0.5 * kDeg}}) {
+    const MultiPolygon region = certainly_covered(step.p(), step.q(), step.p2(), step.q2(), kRho, 64);
+    ASSERT_EQ(region.size(), 1u);
+    // Sound: every sample point of the polygon is covered by every trajectory.
+    int in = 0, brute = 0;
+    const double h = 0.01;
+    for (double y = 0.0; y <= step.top + 0.3; y += h)
+      for (double x = step.x0 - 0.6; x <= step.x1 + 0.6; x += h) {
+        const bool claimed = inside(region[0], {x, y});
+        const bool truth = step.covered_by_all({x, y}, 9);
+        if (claimed) {
+          ++in;
+          EXPECT_TRUE(truth) << "claims (" << x << ", " << y << ")";
+        }
+        brute += truth;
+      }
+    // Tight: the inscribed polygon loses little (brute force over 81 trajectories is a
+    // slight over-estimate of the truth).
+    EXPECT_GT(in, 0.97 * brute);
+    EXPECT_LE(in, brute);
+  }
+}
+
+TEST(CertainlyCovered, LabellingOfTheSegmentEndsDoesNotMatter) {
+  const StraightStep s;
+  const double a = area(certainly_covered(s.p(), s.q(), s.p2(), s.q2(), kRho, 64));
+  const double swapped = area(certainly_covered(s.q(), s.p(), s.q2(), s.p2(), kRho, 64));
+  EXPECT_NEAR(a, swapped, 1e-9 * a);
+  EXPECT_GT(a, 0.0);
+}
+
+TEST(CertainlyCovered, TooMuchUncertaintyCoversNothing) {
+  // Start spread 2 m: no point is within rho of both extremal trajectories.
+  EXPECT_TRUE(certainly_covered({0, 0.3}, {2, 0.3}, {2.1, 4}, {-0.1, 4}, kRho, 64).empty());
+}
+
+TEST(StepRegion, RowsAgreeWithPointQueries) {
+  const StraightStep s;
+  const StepRegion r{s.p(), s.q(), s.p2(), s.q2(), kRho};
+  for (double y = 0.0; y < 5.0; y += 0.037) {
+    const auto row = r.row(y);
+    for (double x = 3.0; x < 5.5; x += 0.011) {
+      const bool in_row = row && x >= row->first && x <= row->second;
+      EXPECT_EQ(in_row, r.contains({x, y})) << x << ", " << y;
+    }
+  }
+}
+
+TEST(CoverageGrid, CountsAndMarksSamplePoints) {
+  const StraightStep s;
+  const StepRegion r{s.p(), s.q(), s.p2(), s.q2(), kRho};
+  CoverageGrid grid({0, 0}, {10, 5}, 0.01);
+  const std::size_t all = grid.count_uncovered(r, ~std::size_t{0});
+  const double polygon_area = area(certainly_covered(s.p(), s.q(), s.p2(), s.q2(), kRho, 256));
+  EXPECT_NEAR(static_cast<double>(all) * 1e-4, polygon_area, 0.01 * polygon_area);
+  const std::size_t early = grid.count_uncovered(r, 10);  // stops after the row reaching 10
+  EXPECT_GE(early, 10u);
+  EXPECT_LT(early, all);
+  grid.mark(r);
+  EXPECT_EQ(grid.covered(), all);
+  EXPECT_EQ(grid.count_uncovered(r, ~std::size_t{0}), 0u);
+}
+
+TEST(RegionUnion, MergeTreeEqualsTheAreaOfDisjointAndOverlappingParts) {
+  std::vector<MultiPolygon> parts;
+  for (int i = 0; i < 37; ++i) {  // unit squares overlapping by half along x
+    Polygon sq;
+    const double x = 0.5 * i;
+    sq.outer = {{x, 0}, {x + 1, 0}, {x + 1, 1}, {x, 1}};
+    parts.push_back({sq});
+  }
+  EXPECT_NEAR(area(union_all(parts, 1)), 0.5 * 36 + 1, 1e-9);
+  EXPECT_NEAR(area(union_all(parts, 2)), 0.5 * 36 + 1, 1e-9);
+  EXPECT_TRUE(union_all({}, 1).empty());
+}
+
+TEST(Envelope, ReachIsRhoTimesOnePlusCosecant) {
+  EXPECT_NEAR(envelope_reach(0.3, 1 * kDeg), 0.3 * (1 + 1 / std::sin(1 * kDeg)), 1e-12);
+  EXPECT_GT(envelope_reach(0.3, 1 * kDeg), 0.3 * (1 + 1 / std::tan(1 * kDeg)));
+}
+
+TEST(Envelope, ContainsExactlyThePointsWithinReachOfTheWalls) {
+  const Environment env = io::read_map(testing::repo_path("maps/open.yaml")).environment;
+  const double theta = 4.5 * kDeg;
+  const double reach = envelope_reach(0.3, theta);
+  const MultiPolygon envelope = coverage_envelope(env, 0.3, theta, 256);
+  ASSERT_FALSE(envelope.empty());
+  EXPECT_LT(area(envelope), env.area());
+  int mismatches = 0, samples = 0;
+  for (double y = 0.25; y < 25.5; y += 0.5)
+    for (double x = 0.25; x < 30; x += 0.5) {
+      if (!inside(env.polygon(), {x, y})) continue;
+      double d = 1e9;
+      for (const WallEdge& e : env.edges()) d = std::min(d, distance_to_segment({x, y}, e.a, e.b));
+      bool in = false;
+      for (const Polygon& p : envelope) in = in || inside(p, {x, y});
+      if (std::abs(d - reach) > 0.01) mismatches += (in != (d <= reach));
+      ++samples;
+    }
+  EXPECT_EQ(mismatches, 0) << "of " << samples;
+  // A small map is entirely within reach at 1 degree.
+  const Environment sq = io::read_map(testing::repo_path("maps/small/square.yaml")).environment;
+  EXPECT_NEAR(area(coverage_envelope(sq, 0.3, 1 * kDeg, 256)), 16.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace surecover

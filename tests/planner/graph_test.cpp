@@ -1,0 +1,128 @@
+// Purpose: layer placement, heading intervals, edges and reachability
+// (planner/graph/, planner/plan/reachability.h).
+#include "planner/graph/heading_interval.h"
+#include "planner/graph/layers.h"
+#include "planner/graph/segment_graph.h"
+#include "planner/plan/reachability.h"
+
+#include "io/map_reader.h"
+#include "support/claimed_plan.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace surecover {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+ConfigurationSpace room_cspace(const Environment& env) { return ConfigurationSpace::build(env, 0.3); }
+
+Environment rectangle(double w, double h) {
+  Polygon p;
+  p.outer = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+  return Environment::from_polygon(p);
+}
+
+TEST(Layers, PlacementFollowsTheOffsetFormula) {
+  const Environment env = rectangle(10.6, 3.6);  // faces 10.0 and 3.0 long
+  const ConfigurationSpace cs = room_cspace(env);
+  const std::vector<Node> nodes = place_layers(cs, {{3.0, 2.0}});
+  // 10 m face: ceil(7 / 2) = 4 gaps of 1.75 m, 5 segments; 3 m face: exactly one.
+  EXPECT_EQ(nodes.size(), 2u * 5u + 2u * 1u);
+  for (const Node& n : nodes) {
+    const Face& f = cs.faces()[static_cast<std::size_t>(n.face)];
+    EXPECT_NEAR((n.q - n.p).norm(), 3.0, 1e-9);
+    if (f.length() > 5) EXPECT_NEAR(std::remainder(n.start, 1.75), 0.0, 1e-9);
+    EXPECT_NEAR(cross(f.unit(), n.p - f.a), 0.0, 1e-9);  // on the face
+  }
+  // The last segment of a face ends at the face's end.
+  const Node& last = nodes[4];
+  EXPECT_NEAR((last.q - cs.faces()[static_cast<std::size_t>(last.face)].b).norm(), 0.0, 1e-12);
+}
+
+TEST(Layers, FacesShorterThanALayerGetNone) {
+  const Environment env = rectangle(2.6, 0.8);  // faces 2.0 and 0.2 long
+  const ConfigurationSpace cs = room_cspace(env);
+  const std::vector<Node> nodes = place_layers(cs, table_one_layers());
+  for (const Node& n : nodes) EXPECT_GT(cs.faces()[static_cast<std::size_t>(n.face)].length(), 1.0);
+  EXPECT_FALSE(nodes.empty());
+}
+
+TEST(HeadingInterval, DirectionsAndIntersectionsAcrossTheBranchCut) {
+  const auto d = directions_to({0, 0}, {-1, -0.1}, {-1, 0.1});  // around pi, seen from the origin
+  EXPECT_FALSE(d.has_value());  // (0,0) is on the right of a -> b
+  const auto e = directions_to({0, 0}, {-1, 0.1}, {-1, -0.1});
+  ASSERT_TRUE(e);
+  EXPECT_NEAR(e->width, 2 * std::atan(0.1), 1e-12);
+  const auto i = intersect({3.0, 0.5}, {-3.0, 0.5});  // 3.0 .. 3.5 and -3.0 .. -2.5 (= 3.28 .. 3.78)
+  ASSERT_TRUE(i);
+  EXPECT_NEAR(i->width, 3.5 - (2 * std::numbers::pi - 3.0), 1e-12);
+  EXPECT_FALSE(intersect({0.0, 0.1}, {1.0, 0.1}));
+}
+
+TEST(SegmentGraph, EdgesLandInsideTheirTargetsAndDoNotDependOnThreads) {
+  const Environment env = io::read_map(testing::repo_path("maps/small/room_with_hole.yaml")).environment;
+  const ConfigurationSpace cs = room_cspace(env);
+  const RayShooter rays(cs);
+  const SegmentGraph one = SegmentGraph::build(rays, place_layers(cs, table_one_layers()), {1 * kDeg, 1});
+  const SegmentGraph two = SegmentGraph::build(rays, place_layers(cs, table_one_layers()), {1 * kDeg, 2});
+  ASSERT_EQ(one.edges().size(), two.edges().size());
+  ASSERT_GT(one.edges().size(), 1000u);
+  for (std::size_t e = 0; e < one.edges().size(); ++e) {
+    const Edge& a = one.edges()[e];
+    const Edge& b = two.edges()[e];
+    ASSERT_EQ(a.source, b.source);
+    ASSERT_EQ(a.target, b.target);
+    ASSERT_EQ(a.u, b.u);
+    const Node& t = one.nodes()[static_cast<std::size_t>(a.target)];
+    const Vec2 dir = (t.q - t.p).normalized();
+    EXPECT_GE(dir.dot(a.p - t.p), -1e-7);
+    EXPECT_LE(dir.dot(a.q - t.p), (t.q - t.p).norm() + 1e-7);
+    // Re-running the safe-action test at the stored heading gives the stored landing.
+    const auto again = next_possible_states(rays, one.state_of(a.source, cs), a.u, 1 * kDeg);
+    ASSERT_TRUE(again);
+    EXPECT_EQ(again->p, a.p);
+  }
+  for (std::size_t v = 0; v + 1 < one.nodes().size(); ++v)
+    EXPECT_EQ(one.first_out_edge(static_cast<int>(v)) + one.out_edges(static_cast<int>(v)).size(),
+              one.first_out_edge(static_cast<int>(v) + 1));
+}
+
+TEST(Reachability, SearchAndFloydWarshallAgree) {
+  const Environment env = io::read_map(testing::repo_path("maps/small/two_rooms_door.yaml")).environment;
+  const ConfigurationSpace cs = room_cspace(env);
+  const RayShooter rays(cs);
+  const SegmentGraph g = SegmentGraph::build(rays, place_layers(cs, table_one_layers()), {1.5 * kDeg, 2});
+  int count = 0;
+  const std::vector<int> scc = strongly_connected_components(g, &count);
+  ASSERT_GT(count, 1);
+  const std::vector<int> hops = floyd_warshall(g);
+  for (const int start : {0, static_cast<int>(g.nodes().size()) / 2}) {
+    const Reachability bfs = Reachability::by_search(g, start);
+    const Reachability fw = Reachability::from_matrix(g, hops, start);
+    for (int v = 0; v < static_cast<int>(g.nodes().size()); ++v) {
+      ASSERT_EQ(bfs.from_start(v), fw.from_start(v));
+      ASSERT_EQ(bfs.to_start(v), fw.to_start(v));
+      // Same SCC as the start <=> reachable both ways.
+      EXPECT_EQ(scc[static_cast<std::size_t>(v)] == scc[static_cast<std::size_t>(start)],
+                bfs.from_start(v) && bfs.to_start(v));
+      if (bfs.from_start(v)) {
+        const auto path = bfs.path_from_start(v);
+        ASSERT_EQ(path, fw.path_from_start(v));
+        int at = start;  // the path is connected and ends at v
+        for (const std::size_t e : path) {
+          ASSERT_EQ(g.edges()[e].source, at);
+          at = g.edges()[e].target;
+        }
+        EXPECT_EQ(at, v);
+      }
+      if (bfs.to_start(v)) ASSERT_EQ(bfs.path_to_start(v), fw.path_to_start(v));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace surecover

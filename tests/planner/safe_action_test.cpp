@@ -1,0 +1,103 @@
+// Purpose: safe and unsafe actions as in Fig. 3 (planner/motion/safe_action.h).
+#include "planner/motion/safe_action.h"
+
+#include "planner/geometry/environment.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+namespace surecover {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+struct World {
+  explicit World(const Polygon& p) : env(Environment::from_polygon(p)), cs(ConfigurationSpace::build(env, 0.3)), rays(cs) {}
+  Environment env;
+  ConfigurationSpace cs;
+  RayShooter rays;
+  // The face of C lying on the line y = `y` (bottom face: y = 0.3).
+  int face_at_y(double y) const {
+    for (std::size_t i = 0; i < cs.faces().size(); ++i)
+      if (std::abs(cs.faces()[i].a.y() - y) < 1e-9 && std::abs(cs.faces()[i].b.y() - y) < 1e-9) return static_cast<int>(i);
+    return -1;
+  }
+  StateSegment bottom(double x0, double x1) const {
+    const int f = face_at_y(0.3);
+    return {{x0, 0.3}, {x1, 0.3}, cs.faces()[static_cast<std::size_t>(f)].inward_normal(), f};
+  }
+};
+
+Polygon room(double w, double h) {
+  Polygon p;
+  p.outer = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+  return p;
+}
+
+TEST(SafeAction, StraightAcrossARoomIsSafeAndWidensByTheError) {
+  const World w(room(10, 5));
+  const double theta = 1 * kDeg;
+  const auto t = next_possible_states(w.rays, w.bottom(4.0, 5.0), std::numbers::pi / 2, theta);
+  ASSERT_TRUE(t);
+  EXPECT_EQ(t->face, w.face_at_y(4.7));
+  const double spread = 4.4 * std::tan(theta);
+  EXPECT_NEAR(t->p.x(), 5.0 + spread, 1e-9);  // p' = ShootRay(q, u - theta)
+  EXPECT_NEAR(t->q.x(), 4.0 - spread, 1e-9);  // q' = ShootRay(p, u + theta)
+  // Convention: q' - p' rotated counter-clockwise points into C (downwards here).
+  EXPECT_LT(left_normal(t->q - t->p).y(), 0.0);
+}
+
+TEST(SafeAction, LandingOnTwoFacesIsUnsafe) {
+  // Fig. 3 right: the extremal rays end on different faces (around a corner).
+  const World w(room(10, 5));
+  const double theta = 2 * kDeg;
+  // Aimed at the top-right corner region: one ray hits the right wall, the other the top.
+  const Vec2 corner(9.7, 4.7);
+  const StateSegment from = w.bottom(6.0, 6.5);
+  const double u = angle_of(corner - Vec2(6.25, 0.3));
+  EXPECT_FALSE(next_possible_states(w.rays, from, u, theta));
+  // The same direction from a known point lands safely on one face when aimed well away.
+  EXPECT_TRUE(next_possible_states(w.rays, w.bottom(6.0, 6.5), std::numbers::pi / 2, theta));
+}
+
+TEST(SafeAction, AnObstacleInsideTheSweptQuadrilateralIsUnsafe) {
+  // A small pillar between the extremal rays: both rays reach the top face, but robots in
+  // between would stop at the pillar.
+  Polygon p = room(10, 10);
+  p.holes.push_back({{4.9, 5}, {5.1, 5}, {5.1, 5.2}, {4.9, 5.2}});
+  const World w(p);
+  const StateSegment from = w.bottom(3.0, 7.0);
+  EXPECT_FALSE(next_possible_states(w.rays, from, std::numbers::pi / 2, 0.5 * kDeg));
+  // Without the pillar the same step is safe.
+  const World open(room(10, 10));
+  EXPECT_TRUE(next_possible_states(open.rays, open.bottom(3.0, 7.0), std::numbers::pi / 2, 0.5 * kDeg));
+}
+
+TEST(SafeAction, HeadingsOutOfCAreUnsafe) {
+  const World w(room(10, 5));
+  const StateSegment from = w.bottom(4.0, 5.0);
+  EXPECT_FALSE(next_possible_states(w.rays, from, -std::numbers::pi / 2, 1 * kDeg));
+  EXPECT_FALSE(next_possible_states(w.rays, from, 0.5 * kDeg, 1 * kDeg));  // grazing the face
+}
+
+TEST(SafeAction, KnownStartIsASegmentOfLengthZero) {
+  const World w(room(10, 5));
+  const StateSegment from = w.bottom(5.0, 5.0);
+  const auto t = next_possible_states(w.rays, from, std::numbers::pi / 2, 1 * kDeg);
+  ASSERT_TRUE(t);
+  EXPECT_NEAR((t->q - t->p).norm(), 2 * 4.4 * std::tan(1 * kDeg), 1e-9);
+}
+
+TEST(SafeAction, ExtremalRaysSplitByAReflexCornerAreUnsafe) {
+  // An L-shaped room: from the bottom, aim past the inner corner so that the extremal
+  // rays pass on both sides of it.
+  Polygon p;
+  p.outer = {{0, 0}, {6, 0}, {6, 3}, {3, 3}, {3, 6}, {0, 6}};
+  const World w(p);
+  const StateSegment from = w.bottom(1.0, 5.0);
+  EXPECT_FALSE(next_possible_states(w.rays, from, std::numbers::pi / 2, 1 * kDeg));
+}
+
+}  // namespace
+}  // namespace surecover

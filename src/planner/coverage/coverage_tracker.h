@@ -1,37 +1,27 @@
-// Purpose: the certainly covered region as it grows during planning, and the question
-// Algorithm 1 asks of every edge: "does this region add coverage?".
+// Purpose: the question Algorithm 1 asks of every edge, "does this region add coverage to
+// the certainly covered region so far?", answered on a grid of sample points.
 #pragma once
 
 #include "planner/coverage/coverage_grid.h"
-#include "planner/geometry/polygon.h"
-
-#include <memory>
 
 namespace surecover {
 
 class CoverageTracker {
  public:
-  enum class Strategy {
-    kMergeTree,    // default: keep the regions, union them once by a merge tree
-    kAccumulated,  // the paper's literal variant: one union polygon grown edge by edge
-  };
   // An edge adds coverage when more than `min_gain` m^2 of its region is uncovered, the
-  // uncovered area being estimated on `grid` (uncovered sample points x spacing^2). Both
-  // strategies answer identically; they differ only in how the polygon CCR is formed.
-  CoverageTracker(Strategy strategy, double min_gain, CoverageGrid grid);
-  ~CoverageTracker();
+  // uncovered area being estimated on `grid` (uncovered sample points x spacing^2). This
+  // only chooses forays: the CCR itself is the exact union of the crossed edges' polygons.
+  CoverageTracker(double min_gain, CoverageGrid grid);
 
   bool adds_coverage(const StepRegion& step) const;
-  // Adds a crossed step: its analytic region to the grid, its polygon to the CCR.
-  void add(const StepRegion& step, const MultiPolygon& region);
-  // The CCR: the exact union of every polygon added.
-  MultiPolygon region(int threads = 1) const;
+  // Records a crossed step: its sample points are covered from now on.
+  void add(const StepRegion& step) { grid_.mark(step); }
+  // Sample points covered so far (x spacing^2: an estimate of the CCR's area).
+  std::size_t covered_samples() const { return grid_.covered(); }
 
  private:
-  struct State;
-  Strategy strategy_;
+  CoverageGrid grid_;
   std::size_t enough_;  // uncovered sample points that make a gain above min_gain
-  std::unique_ptr<State> state_;
 };
 
 }  // namespace surecover

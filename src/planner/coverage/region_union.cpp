@@ -46,4 +46,15 @@ MultiPolygon union_all(const std::vector<MultiPolygon>& regions, int threads) {
   return bgx::from_boost(detail::union_tree(std::move(level), threads));
 }
 
+MultiPolygon union_accumulated(const std::vector<MultiPolygon>& regions) {
+  bgx::MultiPolygon accumulated;
+  for (const MultiPolygon& r : regions) {
+    if (r.empty()) continue;
+    bgx::MultiPolygon merged;
+    boost::geometry::union_(accumulated, bgx::to_boost(r), merged);
+    accumulated = std::move(merged);
+  }
+  return bgx::from_boost(accumulated);
+}
+
 }  // namespace surecover

@@ -12,4 +12,7 @@ namespace surecover {
 // input order). `threads` > 1 merges independent pairs of a level concurrently.
 MultiPolygon union_all(const std::vector<MultiPolygon>& regions, int threads = 1);
 
+// The paper's literal variant: one union grown region by region, in input order.
+MultiPolygon union_accumulated(const std::vector<MultiPolygon>& regions);
+
 }  // namespace surecover

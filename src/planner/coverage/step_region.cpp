@@ -6,24 +6,34 @@
 
 namespace surecover {
 
-std::optional<std::pair<double, double>> stadium_row(const Vec2& a, const Vec2& b, double r, double y) {
-  double lo = INFINITY;
-  double hi = -INFINITY;
-  for (const Vec2& c : {a, b}) {  // the end disks
-    const double dy = y - c.y();
-    if (std::abs(dy) > r) continue;
-    const double w = std::sqrt(r * r - dy * dy);
-    lo = std::min(lo, c.x() - w);
-    hi = std::max(hi, c.x() + w);
-  }
+StadiumRows::StadiumRows(const Vec2& a, const Vec2& b, double r)
+    : a_(a), b_(b), r_(r), has_rectangle_(false), corners_{} {
   const Vec2 d = b - a;
   const double len = d.norm();
-  if (len > 0.0) {  // the rectangle a +- r n, b +- r n: clip the line against it
+  if (len > 0.0) {
     const Vec2 n = left_normal(d) / len;
-    const Vec2 corners[4] = {a - r * n, b - r * n, b + r * n, a + r * n};
+    corners_[0] = a - r * n;
+    corners_[1] = b - r * n;
+    corners_[2] = b + r * n;
+    corners_[3] = a + r * n;
+    has_rectangle_ = true;
+  }
+}
+
+std::optional<std::pair<double, double>> StadiumRows::row(double y) const {
+  double lo = INFINITY;
+  double hi = -INFINITY;
+  for (const Vec2* c : {&a_, &b_}) {  // the end disks
+    const double dy = y - c->y();
+    if (std::abs(dy) > r_) continue;
+    const double w = std::sqrt(r_ * r_ - dy * dy);
+    lo = std::min(lo, c->x() - w);
+    hi = std::max(hi, c->x() + w);
+  }
+  if (has_rectangle_) {  // clip the line against the rectangle a +- r n, b +- r n
     for (int i = 0; i < 4; ++i) {
-      const Vec2& u = corners[i];
-      const Vec2& v = corners[(i + 1) % 4];
+      const Vec2& u = corners_[i];
+      const Vec2& v = corners_[(i + 1) % 4];
       if ((u.y() - y) * (v.y() - y) > 0.0 || u.y() == v.y()) continue;
       const double x = u.x() + (y - u.y()) / (v.y() - u.y()) * (v.x() - u.x());
       lo = std::min(lo, x);
@@ -34,6 +44,10 @@ std::optional<std::pair<double, double>> stadium_row(const Vec2& a, const Vec2& 
   return std::pair{lo, hi};
 }
 
+StepRegion::StepRegion(const Vec2& p_, const Vec2& q_, const Vec2& p2_, const Vec2& q2_, double rho_)
+    : p(p_), q(q_), p2(p2_), q2(q2_), rho(rho_),
+      stadia_{{p_, q2_, rho_}, {q_, p2_, rho_}, {p_, p2_, rho_}, {q_, q2_, rho_}} {}
+
 bool StepRegion::contains(const Vec2& x) const {
   return distance_to_segment(x, p, q2) <= rho && distance_to_segment(x, q, p2) <= rho &&
          distance_to_segment(x, p, p2) <= rho && distance_to_segment(x, q, q2) <= rho;
@@ -42,8 +56,8 @@ bool StepRegion::contains(const Vec2& x) const {
 std::optional<std::pair<double, double>> StepRegion::row(double y) const {
   double lo = -INFINITY;
   double hi = INFINITY;
-  for (const auto& [a, b] : {std::pair{p, q2}, std::pair{q, p2}, std::pair{p, p2}, std::pair{q, q2}}) {
-    const auto r = stadium_row(a, b, rho, y);
+  for (const StadiumRows& s : stadia_) {
+    const auto r = s.row(y);
     if (!r) return std::nullopt;
     lo = std::max(lo, r->first);
     hi = std::min(hi, r->second);

@@ -9,11 +9,25 @@
 
 namespace surecover {
 
+// Stad(a, b, r) prepared for row queries: the end disks and the rectangle's corners.
+class StadiumRows {
+ public:
+  StadiumRows(const Vec2& a, const Vec2& b, double r);
+  // The x-interval of the stadium on the line at height y, or nullopt.
+  std::optional<std::pair<double, double>> row(double y) const;
+
+ private:
+  Vec2 a_, b_;
+  double r_;
+  bool has_rectangle_;
+  Vec2 corners_[4];
+};
+
 // The points within rho of all four corner segments [p, q2], [q, p2], [p, p2], [q, q2] of
 // a step from [p, q] to [p2, q2] (Theorem 1 with the labelling-proof extra stadia).
-struct StepRegion {
-  Vec2 p, q, p2, q2;
-  double rho = 0.0;
+class StepRegion {
+ public:
+  StepRegion(const Vec2& p, const Vec2& q, const Vec2& p2, const Vec2& q2, double rho);
 
   bool contains(const Vec2& x) const;
   // The x-interval of the region on the horizontal line at height y (it is convex), or
@@ -21,9 +35,12 @@ struct StepRegion {
   std::optional<std::pair<double, double>> row(double y) const;
   // Bounding box (lo, hi) of the region's superset Stad(p, q2) n Stad(q, p2).
   std::pair<Vec2, Vec2> bounds() const;
-};
 
-// The x-interval of Stad(a, b, r) on the line at height y, or nullopt.
-std::optional<std::pair<double, double>> stadium_row(const Vec2& a, const Vec2& b, double r, double y);
+  const Vec2 p, q, p2, q2;  // the step's corners (read-only: the stadia are derived)
+  const double rho;
+
+ private:
+  StadiumRows stadia_[4];
+};
 
 }  // namespace surecover

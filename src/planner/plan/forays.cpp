@@ -4,7 +4,7 @@
 namespace surecover {
 
 ForayPlan plan_forays(const SegmentGraph& graph, const Reachability& reach,
-                      const EdgeRegions& regions, CoverageTracker& tracker) {
+                      const EdgeRegion& region_of, CoverageTracker& tracker) {
   ForayPlan plan;
   const auto& edges = graph.edges();
   std::vector<bool> crossed(edges.size(), false);
@@ -12,7 +12,7 @@ ForayPlan plan_forays(const SegmentGraph& graph, const Reachability& reach,
     if (crossed[e]) continue;
     const Edge& edge = edges[e];
     if (!reach.from_start(edge.source) || !reach.to_start(edge.target)) continue;
-    if (!tracker.adds_coverage(regions.step(e))) continue;
+    if (!tracker.adds_coverage(region_of(e))) continue;
 
     std::vector<std::size_t> foray = reach.path_from_start(edge.source);
     foray.push_back(e);
@@ -22,9 +22,8 @@ ForayPlan plan_forays(const SegmentGraph& graph, const Reachability& reach,
       plan.steps.push_back(f);
       if (crossed[f]) continue;
       crossed[f] = true;
-      ++plan.edges_crossed;
-      tracker.add(regions.step(f), regions.polygon(f));
-      ++plan.regions_built;
+      plan.crossed.push_back(f);
+      tracker.add(region_of(f));
     }
     ++plan.forays;
   }

@@ -4,16 +4,19 @@
 #include "planner/coverage/certainly_covered.h"
 #include "planner/coverage/coverage_tracker.h"
 #include "planner/coverage/envelope.h"
+#include "planner/coverage/region_union.h"
 #include "planner/cspace/ray_shooter.h"
 #include "planner/graph/segment_graph.h"
 #include "planner/plan/forays.h"
 #include "planner/plan/reachability.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <thread>
 
 namespace surecover {
 namespace {
@@ -103,14 +106,10 @@ PlanResult plan_coverage(const Environment& environment, const PlannerOptions& o
     const Node& from = graph.nodes()[static_cast<std::size_t>(edge.source)];
     return StepRegion{from.p, from.q, edge.p, edge.q, rho};
   };
-  const EdgeRegions regions{step_of, [&](std::size_t e) {
-    const StepRegion s = step_of(e);
-    return certainly_covered(s.p, s.q, s.p2, s.q2, rho, options.points_per_circle);
-  }};
-  const auto strategy = options.reference ? CoverageTracker::Strategy::kAccumulated
-                                          : CoverageTracker::Strategy::kMergeTree;
-  const auto new_grid = [&] {
-    return CoverageGrid(environment.min_corner(), environment.max_corner(), options.coverage_grid);
+  const auto new_tracker = [&] {
+    return CoverageTracker(options.min_gain, CoverageGrid(environment.min_corner(),
+                                                          environment.max_corner(),
+                                                          options.coverage_grid));
   };
 
   t0 = Clock::now();
@@ -193,31 +192,49 @@ PlanResult plan_coverage(const Environment& environment, const PlannerOptions& o
   std::vector<int> hops;
   if (options.reference && !start_nodes.empty()) hops = floyd_warshall(graph);
   result.timings_s["all_pairs"] = seconds_since(t0);
-  double union_seconds = 0.0;
+  // Forays from each candidate start node; keep the one covering the most sample points.
   t0 = Clock::now();
   std::optional<ForayPlan> best_plan;
+  std::size_t best_samples = 0;
   for (const int s : start_nodes) {
     const Reachability reach = options.reference ? Reachability::from_matrix(graph, hops, s)
                                                  : Reachability::by_search(graph, s);
-    CoverageTracker tracker(strategy, options.min_gain, new_grid());
-    if (first_step) {
-      const StepRegion s{start_state->p, start_state->q, first_step->p, first_step->q, rho};
-      tracker.add(s, certainly_covered(s.p, s.q, s.p2, s.q2, rho, options.points_per_circle));
-    }
-    ForayPlan plan = plan_forays(graph, reach, regions, tracker);
-    const auto tu = Clock::now();
-    MultiPolygon ccr = tracker.region(options.threads);
-    union_seconds += seconds_since(tu);
-    const double a = area(ccr);
-    if (!best_plan || a > result.ccr_area) {
+    CoverageTracker tracker = new_tracker();
+    if (first_step) tracker.add({start_state->p, start_state->q, first_step->p, first_step->q, rho});
+    ForayPlan plan = plan_forays(graph, reach, step_of, tracker);
+    if (!best_plan || tracker.covered_samples() > best_samples) {
+      best_samples = tracker.covered_samples();
       best_plan = std::move(plan);
-      result.ccr = std::move(ccr);
-      result.ccr_area = a;
       result.start_node = s;
     }
   }
-  result.timings_s["forays"] = seconds_since(t0) - union_seconds;
-  result.timings_s["union"] = union_seconds;
+  result.timings_s["forays"] = seconds_since(t0);
+
+  // The CCR: exact union of the inscribed Theorem-1 polygons of every crossed step, built
+  // in parallel (each in its own slot: the order, and so the union, is deterministic).
+  t0 = Clock::now();
+  std::vector<std::pair<StepRegion, int>> crossed;  // region, and -1 or the edge index
+  if (first_step) crossed.push_back({{start_state->p, start_state->q, first_step->p, first_step->q, rho}, -1});
+  if (best_plan)
+    for (const std::size_t e : best_plan->crossed) crossed.push_back({step_of(e), static_cast<int>(e)});
+  std::vector<MultiPolygon> polygons(crossed.size());
+  {
+    std::atomic<std::size_t> next{0};
+    const auto work = [&] {
+      for (std::size_t i = next++; i < crossed.size(); i = next++) {
+        const StepRegion& r = crossed[i].first;
+        polygons[i] = certainly_covered(r.p, r.q, r.p2, r.q2, rho, options.points_per_circle);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < options.threads; ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+  }
+  result.regions_built = polygons.size();
+  result.ccr = options.reference ? union_accumulated(polygons) : union_all(polygons, options.threads);
+  result.ccr_area = area(result.ccr);
+  result.timings_s["union"] = seconds_since(t0);
 
   // Steps, the start state and the nominal path length.
   if (result.start_node >= 0) {
@@ -234,7 +251,6 @@ PlanResult plan_coverage(const Environment& environment, const PlannerOptions& o
     result.steps.push_back({first_step->u, start_state->p, start_state->q, first_step->p, first_step->q});
   if (best_plan) {
     result.forays = best_plan->forays;
-    result.regions_built = best_plan->regions_built;
     for (const std::size_t e : best_plan->steps) {
       const Edge& edge = graph.edges()[e];
       const Node& from = graph.nodes()[static_cast<std::size_t>(edge.source)];

@@ -42,6 +42,22 @@ TEST_P(PlanSimulation, NoViolationUnderAnyDisturbance) {
   EXPECT_GT(report.points_checked, 0);
 }
 
+// The check itself can fail: claiming all of W, or shifting the predicted segments, is caught.
+TEST(PlanSimulationCheck, CatchesAnOverClaimedRegionAndWrongSegments) {
+  const io::MapFile map = io::read_map(testing::repo_path("maps/small/l_shape.yaml"));
+  PlannerOptions options;
+  const PlanResult result = plan_coverage(map.environment, options);
+  sim::ValidationOptions v;
+  v.random_trials = 5;
+  sim::ClaimedPlan claimed = testing::claimed_plan(map.environment, options, result);
+  claimed.region = {{testing::to_sim(map.environment.polygon().outer), {}}};
+  EXPECT_GT(sim::validate_plan(claimed, v).violation_count, 0);
+  claimed = testing::claimed_plan(map.environment, options, result);
+  claimed.steps[0].to.p.x += 0.01;
+  claimed.steps[0].to.q.x += 0.01;
+  EXPECT_GT(sim::validate_plan(claimed, v).violation_count, 0);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Maps, PlanSimulation,
     ::testing::Values(Case{"maps/small/square.yaml", 1.0}, Case{"maps/small/l_shape.yaml", 2.0},
@@ -50,6 +66,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"maps/small/tiny_faces.yaml", 3.0},
                       Case{"maps/small/hole_touching_wall.yaml", 1.0},
                       Case{"maps/small/narrow_passage.yaml", 1.0},
+                      Case{"maps/small/wide_passage.yaml", 1.5},
+                      Case{"maps/small/collinear.yaml", 1.0},
+                      Case{"maps/small/square_cw.wkt", 4.0},
                       Case{"maps/simple.yaml", 2.0}, Case{"maps/maze.yaml", 1.0},
                       Case{"maps/open.yaml", 4.5}, Case{"maps/cave.yaml", 2.5}),
     [](const auto& info) {

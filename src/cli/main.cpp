@@ -5,12 +5,31 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <string>
 
 int main(int argc, char** argv) {
   CLI::App app{"surecover: guaranteed coverage plans for a blind, unreliable disk robot"};
   app.require_subcommand(1);
+  // Parse errors as one line on stderr, like every other bad input.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "surecover: error: " + std::string(e.what()) + " (run with --help for usage)\n";
+  });
   int exit_code = surecover::cli::kExitOk;
   surecover::cli::add_plan_command(app, exit_code);
+  // CLI11 reports an unknown first word only as "A subcommand is required": name it.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string known;
+    bool found = false;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      known += (known.empty() ? "" : ", ") + sub->get_name();
+      found = found || sub->check_name(argv[1]);
+    }
+    if (!found) {
+      std::cerr << "surecover: error: unknown command '" << argv[1] << "' (expected " << known
+                << "; run with --help for usage)\n";
+      return surecover::cli::kExitBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

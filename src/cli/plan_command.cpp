@@ -4,12 +4,16 @@
 #include "cli/exit_codes.h"
 #include "io/input_error.h"
 #include "io/map_reader.h"
+#include "io/number_format.h"
 #include "io/plan_writer.h"
 #include "planner/plan/planner.h"
 
+#include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -48,8 +52,35 @@ Layer parse_layer(const std::string& text) {
   return l;
 }
 
+// Fails early, before minutes of planning, when --out can never become a directory: it is
+// empty, or it or its nearest existing ancestor is not a directory. Creates nothing.
+void check_output_dir(const std::string& out) {
+  if (out.empty()) throw io::InputError("--out: the output directory must not be empty");
+  std::error_code ec;
+  std::filesystem::path p = std::filesystem::absolute(out, ec);
+  if (ec) throw io::InputError(out + ": cannot use as output directory: " + ec.message());
+  while (!std::filesystem::exists(p, ec)) {
+    if (!p.has_relative_path()) return;  // reached the root: let the writer report
+    p = p.parent_path();
+  }
+  if (!std::filesystem::is_directory(p, ec))
+    throw io::InputError(out + ": cannot create output directory: " + p.string() + " is not a directory");
+}
+
 int run_plan(const PlanArgs& args) {
   try {
+    // Arguments first (cheap), then the map, then planning; outputs only once planning
+    // succeeded, so a failure leaves no output directory or partial files behind.
+    if (!(args.theta_max_deg > 0.0 && args.theta_max_deg < 90.0))
+      throw io::InputError("--theta-max: must be in (0, 90) degrees, got " + io::format_double(args.theta_max_deg));
+    if (!(args.radius > 0.0) || !std::isfinite(args.radius))
+      throw io::InputError("--radius: must be a positive number of metres, got " + io::format_double(args.radius));
+    std::optional<Vec2> start;
+    if (!args.start.empty()) start = parse_point(args.start, "--start");
+    std::vector<Layer> layers;
+    for (const std::string& l : args.layers) layers.push_back(parse_layer(l));
+    check_output_dir(args.out);
+
     const io::MapFile map = io::read_map(args.map);
     PlannerOptions options;
     options.robot_radius = args.radius;
@@ -59,14 +90,8 @@ int run_plan(const PlanArgs& args) {
     options.points_per_circle = args.points_per_circle;
     options.threads = args.threads > 0 ? args.threads
                                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    if (!args.layers.empty()) {
-      options.layers.clear();
-      for (const std::string& l : args.layers) options.layers.push_back(parse_layer(l));
-    }
-    if (!args.start.empty()) options.start = parse_point(args.start, "--start");
-    else options.start = map.start;
-    if (!(args.theta_max_deg > 0.0 && args.theta_max_deg < 90.0))
-      throw io::InputError("--theta-max: must be in (0, 90) degrees, got " + std::to_string(args.theta_max_deg));
+    if (!layers.empty()) options.layers = layers;
+    options.start = start ? start : map.start;
     PlanResult result;
     try {
       result = plan_coverage(map.environment, options);
@@ -74,17 +99,19 @@ int run_plan(const PlanArgs& args) {
       throw io::InputError(args.map + ": " + e.what());
     }
     io::write_plan_outputs(args.out, map.name, map.environment, options, result);
+    const auto total = result.timings_s.find("total");
     std::cout << map.name << " theta_max " << args.theta_max_deg << " deg: coverage "
               << result.coverage_ratio << " (" << result.ccr_area << " of " << result.free_area
               << " m^2, envelope " << result.envelope_area / result.free_area << "), "
               << result.nodes << " nodes, " << result.edges << " edges, " << result.steps.size()
-              << " steps, " << result.timings_s.at("total") << " s -> " << args.out << "\n";
+              << " steps, " << (total != result.timings_s.end() ? total->second : 0.0) << " s -> "
+              << args.out << "\n";
     return kExitOk;
   } catch (const io::InputError& e) {
     std::cerr << "surecover plan: error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::invalid_argument& e) {
-    std::cerr << "surecover plan: error: " << e.what() << "\n";
+    std::cerr << "surecover plan: error: " << io::one_line(e.what()) << "\n";
     return kExitBadInput;
   }
 }

@@ -3,6 +3,7 @@
 
 #include "io/input_error.h"
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
@@ -11,16 +12,31 @@
 #include <unistd.h>
 
 namespace surecover::io {
+namespace {
+
+std::atomic<unsigned> temporary_counter{0};
+
+}  // namespace
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
-  const std::filesystem::path tmp =
-      path.parent_path() / ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()));
+  // Unique per process and call (two threads writing the same file never share a
+  // temporary); O_EXCL never follows or truncates something that is already there.
+  std::string tmp_name = ".";  // appended piecewise: GCC 12 warns falsely on "." + string
+  tmp_name += path.filename().string();
+  tmp_name += ".tmp.";
+  tmp_name += std::to_string(::getpid());
+  tmp_name += '.';
+  tmp_name += std::to_string(temporary_counter.fetch_add(1));
+  const std::filesystem::path tmp = path.parent_path() / tmp_name;
+  int fd = -1;
+  // errno is read first: close() and unlink() may change it.
   const auto fail = [&](const std::string& what) {
     const std::string reason = std::strerror(errno);
+    if (fd >= 0) ::close(fd);
     ::unlink(tmp.c_str());
     throw InputError(path.string() + ": cannot " + what + ": " + reason);
   };
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) {
     const std::string reason = std::strerror(errno);
     throw InputError(path.string() + ": cannot write: " + reason);
@@ -30,22 +46,31 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
     const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
     if (n < 0) {
       if (errno == EINTR) continue;
-      ::close(fd);
       fail("write");
     }
     done += static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0) { ::close(fd); fail("sync"); }
-  if (::close(fd) != 0) fail("close");
+  if (::fsync(fd) != 0) fail("sync");
+  const int closing = fd;
+  fd = -1;
+  if (::close(closing) != 0) fail("close");
   if (::rename(tmp.c_str(), path.c_str()) != 0) fail("rename into place");
+  // Make the rename itself durable (best effort: some file systems refuse to sync a directory).
+  const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
 }
 
 std::string read_file(const std::filesystem::path& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError(path.string() + ": cannot read: is a directory");
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot read: " + std::strerror(errno));
+  if (!in) throw InputError(path.string() + ": cannot read: " + (errno ? std::strerror(errno) : "cannot open"));
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw InputError(path.string() + ": cannot read: I/O error");

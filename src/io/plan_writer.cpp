@@ -5,8 +5,10 @@
 #include "io/input_error.h"
 #include "io/wkt.h"
 
+#include <charconv>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace surecover::io {
 namespace {
@@ -15,19 +17,43 @@ using json = nlohmann::ordered_json;
 
 double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
 
+// theta_max in degrees as the user wrote it: the shortest decimal whose conversion to
+// radians (deg * pi / 180, as the command line does it) gives `radians` back, so that
+// --theta-max 6.5 is written 6.5 and not 6.500000000000001.
+double theta_degrees(double radians) {
+  const double d = degrees(radians);
+  if (!std::isfinite(d)) return d;
+  char buffer[64];
+  for (int precision = 1; precision <= 17; ++precision) {
+    const auto written = std::to_chars(buffer, buffer + sizeof buffer, d, std::chars_format::general, precision);
+    double candidate = 0.0;
+    std::from_chars(buffer, written.ptr, candidate);
+    if (candidate * std::numbers::pi / 180.0 == radians) return candidate;
+  }
+  return d;
+}
+
 // Heading in degrees in [0, 360).
 double heading_degrees(double radians) {
   double d = std::fmod(degrees(radians), 360.0);
   if (d < 0) d += 360.0;
-  return d;
+  if (d >= 360.0) d = 0.0;  // -1e-15 + 360 rounds to 360
+  return d + 0.0;           // -0 -> 0
 }
 
 json point(const Vec2& v) { return json::array({v.x(), v.y()}); }
 
+// A closed GeoJSON ring (first position repeated at the end); empty for an empty ring.
 json ring_coordinates(const Ring& ring) {
   json out = json::array();
+  if (ring.empty()) return out;
   for (std::size_t i = 0; i <= ring.size(); ++i) out.push_back(point(ring[i % ring.size()]));
   return out;
+}
+
+// Map names come from the user's file: invalid UTF-8 is replaced instead of making dump() throw.
+std::string dump(const json& j, int indent) {
+  return j.dump(indent, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace
@@ -49,7 +75,7 @@ json plan_to_json(const std::string& map_name, const Environment& environment,
       {"map_name", map_name},
       {"environment_wkt", to_wkt(environment.polygon())},
       {"robot_radius", options.robot_radius},
-      {"theta_max_deg", degrees(options.theta_max)},
+      {"theta_max_deg", theta_degrees(options.theta_max)},
       {"start", point(result.start)},
       {"steps", steps},
       {"ccr_area", result.ccr_area},
@@ -78,8 +104,10 @@ json region_to_geojson(const MultiPolygon& region, const std::string& map_name,
                        double theta_max_deg) {
   json polygons = json::array();
   for (const Polygon& p : region) {
+    if (p.outer.empty()) continue;
     json rings = json::array({ring_coordinates(p.outer)});
-    for (const Ring& hole : p.holes) rings.push_back(ring_coordinates(hole));
+    for (const Ring& hole : p.holes)
+      if (!hole.empty()) rings.push_back(ring_coordinates(hole));
     polygons.push_back(rings);
   }
   return {{"type", "FeatureCollection"},
@@ -94,16 +122,22 @@ json region_to_geojson(const MultiPolygon& region, const std::string& map_name,
 void write_plan_outputs(const std::filesystem::path& dir, const std::string& map_name,
                         const Environment& environment, const PlannerOptions& options,
                         const PlanResult& result) {
+  // Everything is formatted before the directory is touched, so a formatting failure
+  // leaves nothing behind.
+  const double theta_deg = theta_degrees(options.theta_max);
+  const std::pair<const char*, std::string> files[] = {
+      {"plan.json", dump(plan_to_json(map_name, environment, options, result), 1)},
+      {"ccr.wkt", to_wkt(result.ccr) + "\n"},
+      {"ccr.geojson", dump(region_to_geojson(result.ccr, map_name, theta_deg), -1)},
+      {"envelope.wkt", to_wkt(result.envelope) + "\n"},
+  };
+  if (dir.empty()) throw InputError("output directory: the path is empty");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir.string() + ": cannot create output directory: " + ec.message());
-  const double theta_deg = degrees(options.theta_max);
-  write_file_atomically(dir / "plan.json",
-                        plan_to_json(map_name, environment, options, result).dump(1, ' ') + "\n");
-  write_file_atomically(dir / "ccr.wkt", to_wkt(result.ccr) + "\n");
-  write_file_atomically(dir / "ccr.geojson",
-                        region_to_geojson(result.ccr, map_name, theta_deg).dump() + "\n");
-  write_file_atomically(dir / "envelope.wkt", to_wkt(result.envelope) + "\n");
+  if (!std::filesystem::is_directory(dir, ec))
+    throw InputError(dir.string() + ": cannot create output directory: not a directory");
+  for (const auto& [name, content] : files) write_file_atomically(dir / name, content);
 }
 
 }  // namespace surecover::io

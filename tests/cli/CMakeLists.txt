@@ -1,0 +1,3 @@
+# Purpose: end-to-end tests of the command line: build/surecover run as a subprocess.
+surecover_test(cli_test SOURCES plan_command_test.cpp DEPS surecover_io)
+add_dependencies(cli_test surecover)

@@ -5,6 +5,7 @@ project(surecover VERSION 0.1.0 LANGUAGES CXX)
 #   surecover_planner  Boost.Geometry + Eigen only, no I/O
 #   surecover_sim      independent disk simulator, no planner code
 #   surecover_io       readers/writers (yaml-cpp, nlohmann-json) around the planner
+#   surecover_batch    batch runner: configs, jobs, run folders, tables (OpenSSL for hashes)
 #   surecover          the command-line tool (CLI11)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -26,6 +27,7 @@ endif()
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenSSL REQUIRED)
 
 include(cmake/SurecoverTargets.cmake)
 

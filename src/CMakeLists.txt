@@ -2,4 +2,5 @@
 add_subdirectory(planner)
 add_subdirectory(sim)
 add_subdirectory(io)
+add_subdirectory(batch)
 add_subdirectory(cli)

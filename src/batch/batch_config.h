@@ -1,0 +1,40 @@
+// Purpose: the batch configuration (configs/README.md documents the schema): which maps,
+// which error bounds, which robot and graph parameters, where results go.
+#pragma once
+
+#include "planner/graph/layers.h"
+#include "planner/geometry/vec2.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace surecover::batch {
+
+// One environment of the sweep with its resolved parameters (overrides applied).
+struct EnvironmentSpec {
+  std::string name;                  // unique in the config; names the result folder
+  std::filesystem::path map;         // absolute or relative to the working directory
+  std::optional<Vec2> start;         // known start state, metres
+  double radius = 0.3;               // robot radius rho, metres
+  std::vector<Layer> layers;         // segment layers
+  std::vector<double> theta_max_deg; // error bounds, degrees, ascending, unique
+};
+
+struct BatchConfig {
+  std::string name;
+  std::filesystem::path file;        // the config file as given
+  std::vector<EnvironmentSpec> environments;
+  std::optional<std::filesystem::path> output_dir;  // resolved against the config's folder
+};
+
+// Reads and checks a config. Paths inside are relative to the config file's folder.
+// Throws io::InputError "FILE:LINE:COL: KEY: problem" for malformed YAML, unknown keys,
+// wrong types, missing required keys and out-of-range values.
+BatchConfig read_batch_config(const std::filesystem::path& file);
+
+// The same from text; `file` names the source and anchors relative paths.
+BatchConfig parse_batch_config(const std::string& text, const std::filesystem::path& file);
+
+}  // namespace surecover::batch

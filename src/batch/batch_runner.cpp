@@ -1,0 +1,371 @@
+// Purpose: the batch runner: job inputs and hashes, the worker pool, run folders, resume,
+// summary/timings/manifest, and merging shards.
+#include "batch/batch_runner.h"
+
+#include "batch/hashing.h"
+#include "batch/job_record.h"
+#include "batch/version.h"
+#include "io/atomic_file.h"
+#include "io/input_error.h"
+#include "io/map_reader.h"
+#include "io/number_format.h"
+#include "io/plan_writer.h"
+#include "planner/plan/planner.h"
+
+#include <atomic>
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <mutex>
+#include <numbers>
+#include <set>
+#include <sys/resource.h>
+#include <thread>
+#include <unistd.h>
+
+namespace surecover::batch {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+constexpr const char* kManifestFormat = "surecover-batch/1";
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buffer;
+}
+
+std::string host_name() {
+  char buffer[256] = {};
+  if (::gethostname(buffer, sizeof buffer - 1) != 0) return "unknown";
+  return buffer;
+}
+
+double peak_rss_mb() {
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+// An environment's map, read once: parsed (or the error it gave) and its content hash.
+struct LoadedMap {
+  std::optional<io::MapFile> map;
+  std::string error;
+  std::string sha256;
+};
+
+LoadedMap load_map(const EnvironmentSpec& spec) {
+  LoadedMap loaded;
+  try {
+    loaded.sha256 = sha256_hex(io::read_file(spec.map));
+    loaded.map = io::read_map(spec.map);
+  } catch (const std::exception& e) {
+    loaded.error = e.what();
+  }
+  return loaded;
+}
+
+PlannerOptions planner_options(const EnvironmentSpec& spec, const LoadedMap& map, double theta_deg) {
+  PlannerOptions o;
+  o.robot_radius = spec.radius;
+  o.theta_max = theta_deg * std::numbers::pi / 180.0;
+  o.layers = spec.layers;
+  o.start = spec.start ? spec.start : (map.map ? map.map->start : std::nullopt);
+  return o;
+}
+
+// Everything a job's result depends on, hashed: tool version, map bytes, parameters.
+std::string input_hash(const EnvironmentSpec& spec, const LoadedMap& map, double theta_deg) {
+  const PlannerOptions o = planner_options(spec, map, theta_deg);
+  std::string text = std::string(kJobFormat) + "\nversion " + tool_version() + "\nmap " + map.sha256 +
+                     "\nradius " + io::format_double(o.robot_radius) + "\ntheta_deg " +
+                     io::format_double(theta_deg) + "\nmin_gain " + io::format_double(o.min_gain) +
+                     "\ncoverage_grid " + io::format_double(o.coverage_grid) + "\npoints " +
+                     std::to_string(o.points_per_circle) + " " + std::to_string(o.envelope_points_per_circle) +
+                     "\nlayers";
+  for (const Layer& l : o.layers) text += " " + io::format_double(l.length) + ":" + io::format_double(l.max_offset);
+  if (o.start) text += "\nstart " + io::format_double(o.start->x()) + "," + io::format_double(o.start->y());
+  return sha256_hex(text);
+}
+
+fs::path run_dir(const fs::path& out, const std::string& env, double theta) {
+  return out / "runs" / env / theta_folder(theta);
+}
+
+std::optional<JobRecord> read_record(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::exists(dir / "job.json", ec)) return std::nullopt;
+  try {
+    return record_from_json(nlohmann::json::parse(io::read_file(dir / "job.json")));
+  } catch (const std::exception&) {
+    return std::nullopt;  // unreadable: treated as missing, the job runs again
+  }
+}
+
+// Replaces `final_dir` by the completed `temp_dir` (both in the same folder).
+void publish(const fs::path& temp_dir, const fs::path& final_dir) {
+  std::error_code ec;
+  fs::remove_all(final_dir, ec);
+  fs::rename(temp_dir, final_dir, ec);
+  if (ec) throw io::InputError(final_dir.string() + ": cannot move the run into place: " + ec.message());
+}
+
+fs::path temporary_dir(const fs::path& final_dir) {
+  static std::atomic<unsigned> counter{0};
+  return final_dir.parent_path() /
+         ("." + final_dir.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+          std::to_string(counter++));
+}
+
+// Removes run folders that a killed batch left half-written.
+void remove_stale_temporaries(const fs::path& out) {
+  std::error_code ec;
+  const fs::path runs = out / "runs";
+  if (!fs::is_directory(runs, ec)) return;
+  for (const auto& env : fs::directory_iterator(runs, ec)) {
+    if (!env.is_directory()) continue;
+    for (const auto& entry : fs::directory_iterator(env.path(), ec)) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind(".theta_", 0) == 0 && name.find(".tmp-") != std::string::npos) fs::remove_all(entry.path(), ec);
+    }
+  }
+}
+
+JobRecord run_job(const BatchConfig& config, const Job& job, const LoadedMap& map,
+                  const std::string& hash, const fs::path& out, int planner_threads) {
+  const EnvironmentSpec& spec = config.environments[job.environment];
+  JobRecord r;
+  r.environment = spec.name;
+  r.environment_index = job.environment;
+  r.theta_max_deg = job.theta_max_deg;
+  r.radius = spec.radius;
+  r.input_sha256 = hash;
+  const auto t0 = std::chrono::steady_clock::now();
+  const fs::path final_dir = run_dir(out, spec.name, job.theta_max_deg);
+  std::error_code ec;
+  fs::create_directories(final_dir.parent_path(), ec);
+  if (ec) throw io::InputError(final_dir.parent_path().string() + ": cannot create: " + ec.message());
+  const fs::path temp = temporary_dir(final_dir);
+  fs::create_directories(temp, ec);
+  if (ec) throw io::InputError(temp.string() + ": cannot create: " + ec.message());
+  try {
+    if (!map.map) throw io::InputError(map.error);
+    PlannerOptions options = planner_options(spec, map, job.theta_max_deg);
+    options.threads = planner_threads;
+    PlanResult result;
+    try {
+      result = plan_coverage(map.map->environment, options);
+    } catch (const GeometryError& e) {
+      throw io::InputError(spec.map.string() + ": " + e.what());
+    }
+    io::write_plan_outputs(temp, map.map->name, map.map->environment, options, result);
+    r.status = "ok";
+    r.coverage_ratio = result.coverage_ratio;
+    r.ccr_area = result.ccr_area;
+    r.free_area = result.free_area;
+    r.envelope_ratio = result.envelope_area / result.free_area;
+    r.nodes = result.nodes;
+    r.edges = result.edges;
+    r.steps = result.steps.size();
+    r.plan_length = result.plan_length;
+    r.timings_s = result.timings_s;
+  } catch (const std::exception& e) {
+    r.status = "failed";
+    r.error = io::one_line(e.what());
+  }
+  r.timings_s["wall"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  io::write_file_atomically(temp / "job.json", to_json(r).dump(1, ' ') + "\n");
+  publish(temp, final_dir);
+  return r;
+}
+
+json environment_json(const EnvironmentSpec& spec, const LoadedMap& map) {
+  json layers = json::array();
+  for (const Layer& l : spec.layers) layers.push_back(json::array({l.length, l.max_offset}));
+  json env = {{"name", spec.name}, {"map", spec.map.string()}, {"map_sha256", map.sha256},
+              {"radius", spec.radius}, {"layers", layers}, {"theta_max_deg", spec.theta_max_deg}};
+  if (spec.start) env["start"] = json::array({spec.start->x(), spec.start->y()});
+  if (!map.error.empty()) env["map_error"] = map.error;
+  return env;
+}
+
+void write_tables(const fs::path& out, const std::vector<JobRecord>& records) {
+  io::write_file_atomically(out / "summary.csv", summary_csv(records));
+  io::write_file_atomically(out / "timings.csv", timings_csv(records));
+}
+
+void make_output_dir(const fs::path& out) {
+  std::error_code ec;
+  fs::create_directories(out / "runs", ec);
+  if (ec) throw io::InputError(out.string() + ": cannot create the result directory: " + ec.message());
+  // Fail now, not after hours of planning, if it cannot be written.
+  io::write_file_atomically(out / ".writable", "");
+  fs::remove(out / ".writable", ec);
+}
+
+}  // namespace
+
+BatchOutcome run_batch(const BatchConfig& config, const BatchOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string started = utc_now();
+  make_output_dir(options.out);
+  remove_stale_temporaries(options.out);
+
+  std::vector<LoadedMap> maps;
+  for (const EnvironmentSpec& spec : config.environments) maps.push_back(load_map(spec));
+  const std::vector<Job> all = enumerate_jobs(config);
+  const std::vector<Job> jobs = options.shard ? jobs_of_shard(all, *options.shard) : all;
+
+  BatchOutcome outcome;
+  outcome.jobs = jobs.size();
+  std::vector<std::optional<JobRecord>> records(jobs.size());
+  std::vector<std::string> hashes(jobs.size());
+  std::vector<std::size_t> pending;
+  Progress progress(options.progress, jobs.size());
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const EnvironmentSpec& spec = config.environments[jobs[i].environment];
+    hashes[i] = input_hash(spec, maps[jobs[i].environment], jobs[i].theta_max_deg);
+    if (options.resume) {
+      const fs::path dir = run_dir(options.out, spec.name, jobs[i].theta_max_deg);
+      std::optional<JobRecord> old = read_record(dir);
+      std::error_code ec;
+      if (old && old->status == "ok" && old->input_sha256 == hashes[i] && fs::exists(dir / "plan.json", ec) &&
+          fs::exists(dir / "ccr.wkt", ec)) {
+        old->environment_index = jobs[i].environment;  // the config may have been reordered
+        records[i] = std::move(old);
+        ++outcome.skipped;
+        progress.finished(*records[i], true);
+        continue;
+      }
+    }
+    pending.push_back(i);
+  }
+
+  const int jobs_threads = std::max(1, options.jobs);
+  const int workers = std::max(1, std::min<int>(jobs_threads, static_cast<int>(pending.size())));
+  const int planner_threads = std::max(1, jobs_threads / workers);
+  std::atomic<std::size_t> next{0};
+  std::mutex error_mutex;
+  std::optional<io::InputError> fatal;  // an output error stops the batch
+  const auto worker = [&] {
+    for (std::size_t k = next++; k < pending.size(); k = next++) {
+      {
+        const std::lock_guard lock(error_mutex);
+        if (fatal) return;
+      }
+      const std::size_t i = pending[k];
+      try {
+        records[i] = run_job(config, jobs[i], maps[jobs[i].environment], hashes[i], options.out, planner_threads);
+        progress.finished(*records[i], false);
+      } catch (const io::InputError& e) {
+        const std::lock_guard lock(error_mutex);
+        if (!fatal) fatal = e;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  progress.done();
+  if (fatal) throw *fatal;
+
+  std::vector<JobRecord> done;
+  for (auto& r : records) {
+    if (!r) continue;
+    if (r->status != "ok") ++outcome.failed;
+    done.push_back(std::move(*r));
+  }
+  outcome.ran = pending.size();
+  write_tables(options.out, done);
+  outcome.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  json environments = json::array();
+  for (std::size_t e = 0; e < config.environments.size(); ++e)
+    environments.push_back(environment_json(config.environments[e], maps[e]));
+  const json manifest = {
+      {"format", kManifestFormat},
+      {"tool_version", tool_version()},
+      {"config", {{"name", config.name}, {"file", config.file.string()},
+                  {"sha256", sha256_hex(io::read_file(config.file))}}},
+      {"environments", environments},
+      {"shard", options.shard ? std::to_string(options.shard->index) + "/" + std::to_string(options.shard->count) : "1/1"},
+      {"jobs", {{"total", all.size()}, {"this_run", outcome.jobs}, {"ran", outcome.ran},
+                {"skipped", outcome.skipped}, {"failed", outcome.failed}}},
+      {"started_at", started},
+      {"finished_at", utc_now()},
+      {"wall_s", outcome.wall_s},
+      {"host", host_name()},
+      {"threads", jobs_threads},
+      {"peak_rss_mb", peak_rss_mb()},
+  };
+  io::write_file_atomically(options.out / "manifest.json", manifest.dump(1, ' ') + "\n");
+  return outcome;
+}
+
+BatchOutcome merge_results(const std::vector<fs::path>& shards, const fs::path& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (shards.empty()) throw io::InputError("merge: no shard directories given");
+  make_output_dir(out);
+  nlohmann::ordered_json first;
+  std::vector<JobRecord> records;
+  std::set<std::pair<std::size_t, double>> seen;
+  BatchOutcome outcome;
+  std::vector<std::string> sources;
+  for (const fs::path& dir : shards) {
+    nlohmann::ordered_json manifest;
+    try {
+      manifest = nlohmann::ordered_json::parse(io::read_file(dir / "manifest.json"));
+    } catch (const io::InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw io::InputError((dir / "manifest.json").string() + ": not a batch manifest: " + e.what());
+    }
+    if (manifest.value("format", "") != kManifestFormat)
+      throw io::InputError((dir / "manifest.json").string() + ": not a " + kManifestFormat + " manifest");
+    if (first.is_null()) first = manifest;
+    else if (manifest["config"]["sha256"] != first["config"]["sha256"] ||
+             manifest["environments"] != first["environments"])
+      throw io::InputError(dir.string() + ": comes from a different config or maps than " + shards.front().string());
+    sources.push_back(dir.string());
+    for (const auto& env : manifest["environments"]) {
+      const std::string name = env["name"].get<std::string>();
+      std::error_code ec;
+      const fs::path env_dir = dir / "runs" / name;
+      if (!fs::is_directory(env_dir, ec)) continue;
+      for (const auto& entry : fs::directory_iterator(env_dir, ec)) {
+        const std::string folder = entry.path().filename().string();
+        if (!entry.is_directory() || folder.rfind("theta_", 0) != 0) continue;
+        const std::optional<JobRecord> r = read_record(entry.path());
+        if (!r) continue;
+        if (!seen.insert({r->environment_index, r->theta_max_deg}).second)
+          throw io::InputError(entry.path().string() + ": the same job is in two shards");
+        const fs::path final_dir = out / "runs" / name / folder;
+        fs::create_directories(final_dir.parent_path(), ec);
+        const fs::path temp = temporary_dir(final_dir);
+        fs::copy(entry.path(), temp, fs::copy_options::recursive, ec);
+        if (ec) throw io::InputError(temp.string() + ": cannot copy the run: " + ec.message());
+        publish(temp, final_dir);
+        if (r->status != "ok") ++outcome.failed;
+        records.push_back(*r);
+      }
+    }
+  }
+  outcome.jobs = outcome.ran = records.size();
+  write_tables(out, records);
+  outcome.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  json manifest = first;
+  manifest["shard"] = "merged";
+  manifest["merged_from"] = sources;
+  manifest["jobs"] = {{"total", first["jobs"]["total"]}, {"this_run", records.size()},
+                      {"failed", outcome.failed}};
+  manifest["finished_at"] = utc_now();
+  io::write_file_atomically(out / "manifest.json", manifest.dump(1, ' ') + "\n");
+  return outcome;
+}
+
+}  // namespace surecover::batch

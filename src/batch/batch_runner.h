@@ -1,0 +1,43 @@
+// Purpose: `surecover batch`: plan every job of a config (or of one shard of it) on a pool
+// of threads and leave a result directory:
+//   DIR/runs/<env>/theta_<v>/{plan.json, ccr.wkt, ccr.geojson, envelope.wkt, job.json}
+//   DIR/summary.csv, DIR/timings.csv, DIR/manifest.json
+// Each run folder appears whole or not at all (written under a temporary name, renamed).
+#pragma once
+
+#include "batch/batch_config.h"
+#include "batch/job.h"
+#include "batch/progress.h"
+
+#include <filesystem>
+#include <optional>
+
+namespace surecover::batch {
+
+struct BatchOptions {
+  std::filesystem::path out;   // result directory
+  int jobs = 1;                // worker threads (>= 1); results do not depend on it
+  std::optional<Shard> shard;  // run only this shard's jobs
+  bool resume = false;         // keep finished runs whose inputs hash the same
+  ProgressMode progress = ProgressMode::kAuto;
+};
+
+struct BatchOutcome {
+  std::size_t jobs = 0;     // jobs of this run (the shard's, if sharded)
+  std::size_t ran = 0;
+  std::size_t skipped = 0;  // up to date (resume)
+  std::size_t failed = 0;
+  double wall_s = 0.0;
+};
+
+// Throws io::InputError when the result directory cannot be created or written. A job
+// that fails (bad map, empty C, ...) is recorded with its error; the others go on.
+BatchOutcome run_batch(const BatchConfig& config, const BatchOptions& options);
+
+// `surecover merge`: combines shard result directories of one config into `out`, which
+// then equals the result directory of one unsharded run (summary.csv byte for byte).
+// Throws io::InputError when a directory is not a batch result or the configs differ.
+BatchOutcome merge_results(const std::vector<std::filesystem::path>& shards,
+                           const std::filesystem::path& out);
+
+}  // namespace surecover::batch

@@ -1,0 +1,118 @@
+// Purpose: job.json (de)serialisation and the CSV tables.
+#include "batch/job_record.h"
+
+#include "io/number_format.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace surecover::batch {
+namespace {
+
+using io::format_double;
+
+void sort_records(std::vector<JobRecord>& records) {
+  std::sort(records.begin(), records.end(), [](const JobRecord& a, const JobRecord& b) {
+    if (a.environment_index != b.environment_index) return a.environment_index < b.environment_index;
+    return a.theta_max_deg < b.theta_max_deg;
+  });
+}
+
+// Planner phases reported in timings.csv, in this order.
+const std::vector<std::string>& phases() {
+  static const std::vector<std::string> p = {"cspace", "graph", "start", "all_pairs", "forays",
+                                              "union", "envelope", "total", "wall"};
+  return p;
+}
+
+}  // namespace
+
+nlohmann::ordered_json to_json(const JobRecord& r) {
+  nlohmann::ordered_json timings = nlohmann::ordered_json::object();
+  for (const auto& [k, v] : r.timings_s) timings[k] = v;
+  return {{"format", kJobFormat},
+          {"environment", r.environment},
+          {"environment_index", r.environment_index},
+          {"theta_max_deg", r.theta_max_deg},
+          {"radius", r.radius},
+          {"status", r.status},
+          {"error", r.error},
+          {"input_sha256", r.input_sha256},
+          {"coverage_ratio", r.coverage_ratio},
+          {"ccr_area", r.ccr_area},
+          {"free_area", r.free_area},
+          {"envelope_ratio", r.envelope_ratio},
+          {"nodes", r.nodes},
+          {"edges", r.edges},
+          {"steps", r.steps},
+          {"plan_length", r.plan_length},
+          {"timings_s", timings}};
+}
+
+JobRecord record_from_json(const nlohmann::json& j) {
+  if (!j.is_object() || j.value("format", "") != kJobFormat) throw std::runtime_error("not a " + std::string(kJobFormat) + " record");
+  JobRecord r;
+  r.environment = j.at("environment").get<std::string>();
+  r.environment_index = j.at("environment_index").get<std::size_t>();
+  r.theta_max_deg = j.at("theta_max_deg").get<double>();
+  r.radius = j.at("radius").get<double>();
+  r.status = j.at("status").get<std::string>();
+  r.error = j.at("error").get<std::string>();
+  r.input_sha256 = j.at("input_sha256").get<std::string>();
+  r.coverage_ratio = j.at("coverage_ratio").get<double>();
+  r.ccr_area = j.at("ccr_area").get<double>();
+  r.free_area = j.at("free_area").get<double>();
+  r.envelope_ratio = j.at("envelope_ratio").get<double>();
+  r.nodes = j.at("nodes").get<std::size_t>();
+  r.edges = j.at("edges").get<std::size_t>();
+  r.steps = j.at("steps").get<std::size_t>();
+  r.plan_length = j.at("plan_length").get<double>();
+  for (const auto& [k, v] : j.at("timings_s").items()) r.timings_s[k] = v.get<double>();
+  return r;
+}
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string summary_csv(std::vector<JobRecord> records) {
+  sort_records(records);
+  std::string out =
+      "environment,theta_max_deg,radius,status,coverage_ratio,ccr_area,free_area,envelope_ratio,"
+      "nodes,edges,steps,plan_length,error\n";
+  for (const JobRecord& r : records) {
+    const bool ok = r.status == "ok";
+    const auto num = [ok](double v) { return ok ? format_double(v) : std::string(); };
+    const auto count = [ok](std::size_t v) { return ok ? std::to_string(v) : std::string(); };
+    out += csv_field(r.environment) + "," + format_double(r.theta_max_deg) + "," +
+           format_double(r.radius) + "," + r.status + "," + num(r.coverage_ratio) + "," +
+           num(r.ccr_area) + "," + num(r.free_area) + "," + num(r.envelope_ratio) + "," +
+           count(r.nodes) + "," + count(r.edges) + "," + count(r.steps) + "," +
+           num(r.plan_length) + "," + csv_field(r.error) + "\n";
+  }
+  return out;
+}
+
+std::string timings_csv(std::vector<JobRecord> records) {
+  sort_records(records);
+  std::string out = "environment,theta_max_deg,status";
+  for (const std::string& p : phases()) out += "," + p + "_s";
+  out += "\n";
+  for (const JobRecord& r : records) {
+    out += csv_field(r.environment) + "," + format_double(r.theta_max_deg) + "," + r.status;
+    for (const std::string& p : phases()) {
+      const auto it = r.timings_s.find(p);
+      out += "," + (it == r.timings_s.end() ? std::string() : format_double(it->second));
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace surecover::batch

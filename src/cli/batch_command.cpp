@@ -1,0 +1,82 @@
+// Purpose: the batch and merge subcommands.
+#include "cli/batch_command.h"
+
+#include "batch/batch_runner.h"
+#include "cli/exit_codes.h"
+#include "io/input_error.h"
+
+#include <iostream>
+#include <memory>
+#include <thread>
+
+namespace surecover::cli {
+namespace {
+
+struct BatchArgs {
+  std::string config;
+  std::string out;
+  int jobs = 0;
+  std::string shard;
+  bool resume = false;
+  bool quiet = false;
+};
+
+void report(const char* what, const batch::BatchOutcome& o, const std::string& out) {
+  std::cout << what << ": " << o.jobs << " jobs (" << o.ran << " ran, " << o.skipped
+            << " up to date, " << o.failed << " failed) in " << o.wall_s << " s -> " << out << "\n";
+}
+
+int run_batch_command(const BatchArgs& args) {
+  try {
+    const batch::BatchConfig config = batch::read_batch_config(args.config);
+    batch::BatchOptions options;
+    if (!args.out.empty()) options.out = args.out;
+    else if (config.output_dir) options.out = *config.output_dir;
+    else throw io::InputError(args.config + ": output.dir: not set and no --out given");
+    options.jobs = args.jobs > 0 ? args.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    if (!args.shard.empty()) options.shard = batch::parse_shard(args.shard);
+    options.resume = args.resume;
+    options.progress = args.quiet ? batch::ProgressMode::kQuiet : batch::ProgressMode::kAuto;
+    const batch::BatchOutcome outcome = batch::run_batch(config, options);
+    if (!args.quiet) report("surecover batch", outcome, options.out.string());
+    return outcome.failed > 0 ? kExitFailure : kExitOk;
+  } catch (const io::InputError& e) {
+    std::cerr << "surecover batch: error: " << io::one_line(e.what()) << "\n";
+    return kExitBadInput;
+  }
+}
+
+}  // namespace
+
+void add_batch_command(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<BatchArgs>();
+  CLI::App* cmd = app.add_subcommand("batch", "Plan every (environment, theta_max) job of a YAML config");
+  cmd->add_option("config", args->config, "Batch config (configs/README.md)")->required();
+  cmd->add_option("--out", args->out, "Result directory (default: the config's output.dir)");
+  cmd->add_option("--jobs", args->jobs, "Worker threads (default: all cores); results do not depend on it");
+  cmd->add_option("--shard", args->shard, "Run only the K-th of N shares of the jobs, K/N");
+  cmd->add_flag("--resume", args->resume, "Keep finished runs whose map, parameters and tool version are unchanged");
+  cmd->add_flag("--quiet", args->quiet, "No progress output");
+  cmd->callback([args, &exit_code] { exit_code = run_batch_command(*args); });
+}
+
+void add_merge_command(CLI::App& app, int& exit_code) {
+  auto shards = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand("merge", "Combine the result directories of shards into one");
+  cmd->add_option("shards", *shards, "Shard result directories")->required();
+  cmd->add_option("--out", *out, "Merged result directory")->required();
+  cmd->callback([shards, out, &exit_code] {
+    try {
+      std::vector<std::filesystem::path> dirs(shards->begin(), shards->end());
+      const batch::BatchOutcome o = batch::merge_results(dirs, *out);
+      report("surecover merge", o, *out);
+      exit_code = o.failed > 0 ? kExitFailure : kExitOk;
+    } catch (const io::InputError& e) {
+      std::cerr << "surecover merge: error: " << io::one_line(e.what()) << "\n";
+      exit_code = kExitBadInput;
+    }
+  });
+}
+
+}  // namespace surecover::cli

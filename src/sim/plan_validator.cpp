@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <map>
 #include <random>
 #include <stdexcept>
 #include <utility>
@@ -204,10 +205,12 @@ class ViolationLog {
  public:
   void add(Violation violation) {
     ++count_;
+    ++by_kind_[violation.kind];
     kept_.push_back({std::move(violation), sequence_++});
     if (kept_.size() >= 4 * kMaxKeptViolations) prune();
   }
   int count() const { return count_; }
+  const std::map<std::string, int>& by_kind() const { return by_kind_; }
   std::vector<Violation> worst() {
     prune();
     std::vector<Violation> result;
@@ -233,6 +236,7 @@ class ViolationLog {
   std::vector<Entry> kept_;
   long long sequence_ = 0;
   int count_ = 0;
+  std::map<std::string, int> by_kind_;
 };
 
 struct TrialPolicy {
@@ -313,6 +317,25 @@ void check_position(Point position, const Segment& predicted, double tolerance, 
   if (error > tolerance) log.add(Violation{"position", trial, step, position, error - tolerance});
 }
 
+// Region points must lie in W and within the Theorem-2 reach rho (1 + 1/sin theta_max) of
+// its boundary (NOTES.md): a point farther than that cannot be certainly covered by any plan.
+void check_region_bounds(const ClaimedPlan& plan, const std::vector<Point>& points,
+                         double tolerance, ViolationLog& log) {
+  if (plan.world.rings.empty() || !(plan.theta_max > 0.0)) return;
+  RegionPolygon world;
+  world.outer = plan.world.rings[0];
+  world.holes.assign(plan.world.rings.begin() + 1, plan.world.rings.end());
+  const double reach = plan.radius * (1.0 + 1.0 / std::sin(plan.theta_max));
+  for (const Point& x : points) {
+    double wall = kInfinity;
+    for (const auto& ring : plan.world.rings)
+      for (std::size_t i = 0; i < ring.size(); ++i)
+        wall = std::min(wall, distance_to_segment(x, ring[i], ring[(i + 1) % ring.size()]));
+    if (!inside_polygon(x, world) && wall > tolerance) log.add(Violation{"outside_world", -1, -1, x, wall});
+    if (wall > reach + tolerance) log.add(Violation{"beyond_envelope", -1, -1, x, wall - reach});
+  }
+}
+
 }  // namespace
 
 ValidationReport validate_plan(const ClaimedPlan& plan, const ValidationOptions& options) {
@@ -347,7 +370,9 @@ ValidationReport validate_plan(const ClaimedPlan& plan, const ValidationOptions&
     check_coverage(path, points, grid, plan.radius, options.coverage_tolerance, trial, report, log);
     ++report.trials;
   }
+  if (options.check_region_bounds) check_region_bounds(plan, points, options.coverage_tolerance, log);
   report.violation_count = log.count();
+  report.violations_by_kind = log.by_kind();
   report.violations = log.worst();
   return report;
 }

@@ -6,6 +6,7 @@
 #include "sim/disk_simulator.h"
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -50,10 +51,15 @@ struct ValidationOptions {
   std::uint64_t seed = 1;      // all sampling is deterministic given the seed
   double position_tolerance = 1e-6;  // metres: slack for "lies on the predicted segment"
   double coverage_tolerance = 1e-7;  // metres: slack for "within rho of the path"
+  // Also check that every sampled region point lies inside W and within the Theorem-2
+  // reach rho (1 + 1 / sin theta_max) of W's boundary (no plan can cover farther points).
+  bool check_region_bounds = true;
 };
 
 struct Violation {
-  std::string kind;  // "position" (left the predicted segment) or "coverage" (point missed)
+  std::string kind;  // "position" (left the predicted segment), "coverage" (point missed),
+                     // "outside_world" (region point not in W) or "beyond_envelope"
+                     // (region point farther than the Theorem-2 reach from W's boundary)
   int trial = 0;
   int step = -1;     // step index for position violations
   Point where;       // offending position or region point
@@ -66,6 +72,7 @@ struct ValidationReport {
   int points_checked = 0;            // region points times trials
   std::vector<Violation> violations;  // worst first, at most 20 kept
   int violation_count = 0;
+  std::map<std::string, int> violations_by_kind;  // all violations counted by kind
   double worst_position_error = 0.0;  // metres, largest distance outside a predicted segment
   double worst_coverage_gap = 0.0;    // metres, largest (distance to path - rho) seen; negative
                                       // (a safety margin) when every point is covered, 0 if none

@@ -250,5 +250,34 @@ TEST(PlanValidator, SameSeedGivesIdenticalReportsAndOtherSeedsDiffer) {
   EXPECT_NE(first.worst_coverage_gap, other.worst_coverage_gap);
 }
 
+int count_kind(const ValidationReport& r, const std::string& kind) {
+  const auto it = r.violations_by_kind.find(kind);
+  return it == r.violations_by_kind.end() ? 0 : it->second;
+}
+
+TEST(PlanValidator, RegionOutsideTheWorldIsAViolation) {
+  ClaimedPlan plan = up_and_down_plan();
+  plan.region = {rectangle(11, 1, 12, 2)};  // beyond the right wall
+  const ValidationReport r = validate_plan(plan, options_with(2, 50));
+  EXPECT_GT(count_kind(r, "outside_world"), 0);
+  plan.region = {rectangle(4.8, 0.3, 5.2, 2.0)};
+  EXPECT_EQ(count_kind(validate_plan(plan, options_with(2, 50)), "outside_world"), 0);
+}
+
+TEST(PlanValidator, RegionBeyondTheTheoremTwoReachIsAViolation) {
+  // 10 degrees: reach = 0.3 (1 + 1 / sin 10 deg) = 2.03 m; the room's middle is 5 m away.
+  ClaimedPlan plan = up_and_down_plan();
+  plan.theta_max = 10 * kPi / 180;
+  plan.steps.clear();
+  plan.region = {rectangle(4.9, 4.9, 5.1, 5.1)};
+  ValidationOptions options = options_with(0, 40);
+  const ValidationReport r = validate_plan(plan, options);
+  EXPECT_EQ(count_kind(r, "beyond_envelope"), 40);
+  EXPECT_EQ(count_kind(r, "outside_world"), 0);
+  EXPECT_GE(r.violation_count, 80);  // and every point is missed by the (empty) path
+  options.check_region_bounds = false;
+  EXPECT_EQ(count_kind(validate_plan(plan, options), "beyond_envelope"), 0);
+}
+
 }  // namespace
 }  // namespace surecover::sim

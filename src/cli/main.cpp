@@ -2,6 +2,7 @@
 #include "cli/exit_codes.h"
 #include "cli/batch_command.h"
 #include "cli/plan_command.h"
+#include "cli/validate_command.h"
 
 #include <CLI/CLI.hpp>
 
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   surecover::cli::add_plan_command(app, exit_code);
   surecover::cli::add_batch_command(app, exit_code);
   surecover::cli::add_merge_command(app, exit_code);
+  surecover::cli::add_validate_command(app, exit_code);
   // CLI11 reports an unknown first word only as "A subcommand is required": name it.
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;

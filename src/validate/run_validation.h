@@ -1,0 +1,35 @@
+// Purpose: validate saved results: load a run folder's plan.json and ccr.wkt into the
+// independent simulator's terms and check every claim (positions, coverage, bounds).
+#pragma once
+
+#include "sim/plan_validator.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace surecover::validate {
+
+// The run folders under `dir`: `dir` itself when it holds plan.json, else every
+// dir/runs/<env>/theta_<v>/ with a plan.json, sorted by path. Throws io::InputError when
+// there is none.
+std::vector<std::filesystem::path> find_runs(const std::filesystem::path& dir);
+
+// What a run claims: W from plan.json's environment_wkt, its steps and start, the region
+// from ccr.wkt. Throws io::InputError naming the file for unreadable or malformed files.
+sim::ClaimedPlan load_claimed_plan(const std::filesystem::path& run_dir);
+
+struct RunValidation {
+  std::filesystem::path dir;
+  std::string map_name;
+  double theta_max_deg = 0.0;
+  sim::ValidationReport report;
+};
+
+RunValidation validate_run(const std::filesystem::path& run_dir, const sim::ValidationOptions& options);
+
+// Random trials per random policy so that a run gets at least `trials` trials in all
+// (the four fixed-disturbance trials included).
+int random_trials_for(int trials);
+
+}  // namespace surecover::validate

@@ -90,15 +90,92 @@ std::string describe_ray(Point from, double heading) {
   return text.str();
 }
 
-}  // namespace
-
-Point drive_until_contact(const World& world, double radius, Point from, double heading) {
+void check_arguments(double radius, Point from, double heading) {
   if (!std::isfinite(radius) || radius < 0.0) {
     throw std::invalid_argument("drive_until_contact: radius must be finite and >= 0");
   }
   if (!std::isfinite(from.x) || !std::isfinite(from.y) || !std::isfinite(heading)) {
     throw std::invalid_argument("drive_until_contact: non-finite start or heading");
   }
+}
+
+}  // namespace
+
+ContactIndex::ContactIndex(const World& world, double radius)
+    : radius_(radius), graze_tolerance_(kGrazeRelative * world_scale(world, radius)) {
+  if (!std::isfinite(radius) || radius < 0.0)
+    throw std::invalid_argument("ContactIndex: radius must be finite and >= 0");
+  double max_x = -kNever, max_y = -kNever;
+  min_x_ = min_y_ = kNever;
+  for (const auto& ring : world.rings)
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      edges_.push_back({ring[i], ring[(i + 1) % ring.size()]});
+      min_x_ = std::min(min_x_, ring[i].x);
+      min_y_ = std::min(min_y_, ring[i].y);
+      max_x = std::max(max_x, ring[i].x);
+      max_y = std::max(max_y, ring[i].y);
+    }
+  if (edges_.empty()) return;
+  const double pad = radius + 1.0;
+  min_x_ -= pad;
+  min_y_ -= pad;
+  max_x += pad;
+  max_y += pad;
+  cell_ = std::max({radius, (max_x - min_x_) / 128.0, (max_y - min_y_) / 128.0, 1e-9});
+  nx_ = std::max(1L, static_cast<long>(std::ceil((max_x - min_x_) / cell_)));
+  ny_ = std::max(1L, static_cast<long>(std::ceil((max_y - min_y_) / cell_)));
+  cells_.resize(static_cast<std::size_t>(nx_ * ny_));
+  const double reach = radius + graze_tolerance_ + 1e-9;
+  for (std::size_t e = 0; e < edges_.size(); ++e) {
+    const Edge& edge = edges_[e];
+    const long x0 = std::clamp(static_cast<long>(std::floor((std::min(edge.a.x, edge.b.x) - reach - min_x_) / cell_)), 0L, nx_ - 1);
+    const long x1 = std::clamp(static_cast<long>(std::floor((std::max(edge.a.x, edge.b.x) + reach - min_x_) / cell_)), 0L, nx_ - 1);
+    const long y0 = std::clamp(static_cast<long>(std::floor((std::min(edge.a.y, edge.b.y) - reach - min_y_) / cell_)), 0L, ny_ - 1);
+    const long y1 = std::clamp(static_cast<long>(std::floor((std::max(edge.a.y, edge.b.y) + reach - min_y_) / cell_)), 0L, ny_ - 1);
+    for (long y = y0; y <= y1; ++y)
+      for (long x = x0; x <= x1; ++x) cells_[static_cast<std::size_t>(y * nx_ + x)].push_back(static_cast<std::uint32_t>(e));
+  }
+}
+
+Point ContactIndex::drive_until_contact(Point from, double heading) const {
+  check_arguments(radius_, from, heading);
+  const Point d{std::cos(heading), std::sin(heading)};
+  double first_contact = kNever;
+  // Walk the cells the centre's path crosses, in order (Amanatides-Woo). A contact at time t
+  // puts the centre inside the capsule box of the touched edge, so the edge is registered in
+  // the cell holding the centre at t: once the best contact is before the current cell's
+  // exit, no later cell can hold an earlier one.
+  long cx = static_cast<long>(std::floor((from.x - min_x_) / cell_));
+  long cy = static_cast<long>(std::floor((from.y - min_y_) / cell_));
+  const long step_x = d.x > 0 ? 1 : -1;
+  const long step_y = d.y > 0 ? 1 : -1;
+  const double next_x = min_x_ + static_cast<double>(cx + (d.x > 0 ? 1 : 0)) * cell_;
+  const double next_y = min_y_ + static_cast<double>(cy + (d.y > 0 ? 1 : 0)) * cell_;
+  double t_x = d.x != 0.0 ? (next_x - from.x) / d.x : kNever;
+  double t_y = d.y != 0.0 ? (next_y - from.y) / d.y : kNever;
+  const double dt_x = d.x != 0.0 ? cell_ / std::abs(d.x) : kNever;
+  const double dt_y = d.y != 0.0 ? cell_ / std::abs(d.y) : kNever;
+  while (cx >= 0 && cy >= 0 && cx < nx_ && cy < ny_) {
+    for (const std::uint32_t e : cells_[static_cast<std::size_t>(cy * nx_ + cx)]) {
+      const Edge& edge = edges_[e];
+      first_contact = std::min(first_contact, enter_vertex_disk(from, d, edge.a, radius_, graze_tolerance_));
+      first_contact = std::min(first_contact, enter_edge_side(from, d, edge.a, edge.b, radius_));
+    }
+    const double exit = std::min(t_x, t_y);
+    if (first_contact <= exit) break;
+    if (t_x < t_y) { cx += step_x; t_x += dt_x; }
+    else { cy += step_y; t_y += dt_y; }
+  }
+  if (first_contact == kNever) {
+    throw std::runtime_error("drive_until_contact: the disk never touches W when driving from " +
+                             describe_ray(from, heading));
+  }
+  if (first_contact == 0.0) return from;
+  return Point{from.x + first_contact * d.x, from.y + first_contact * d.y};
+}
+
+Point drive_until_contact(const World& world, double radius, Point from, double heading) {
+  check_arguments(radius, from, heading);
   const Point d{std::cos(heading), std::sin(heading)};
   const double graze_tolerance = kGrazeRelative * world_scale(world, radius);
 

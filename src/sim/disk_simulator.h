@@ -4,6 +4,7 @@
 // Units: metres and radians.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 namespace surecover::sim {
@@ -30,5 +31,24 @@ struct World {
 // do not stop the disk. Throws std::invalid_argument for a negative or non-finite radius or a
 // non-finite start or heading.
 Point drive_until_contact(const World& world, double radius, Point from, double heading);
+
+// The same query on a uniform grid over W's edges, for long simulations: gives exactly the
+// results of drive_until_contact (the same predicates on the edges near the path).
+class ContactIndex {
+ public:
+  ContactIndex(const World& world, double radius);
+  Point drive_until_contact(Point from, double heading) const;
+
+ private:
+  struct Edge {
+    Point a, b;
+  };
+  std::vector<Edge> edges_;
+  std::vector<std::vector<std::uint32_t>> cells_;  // edge indices whose capsule box meets the cell
+  double radius_;
+  double graze_tolerance_;
+  double min_x_ = 0, min_y_ = 0, cell_ = 1;
+  long nx_ = 1, ny_ = 1;
+};
 
 }  // namespace surecover::sim

@@ -35,14 +35,19 @@ std::uint64_t mix_seed(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-double distance_to_segment(Point x, Point a, Point b) {
+// Squared distance from x to the closed segment [a, b] (hot loop: no square root).
+double squared_distance_to_segment(Point x, Point a, Point b) {
   const double ex = b.x - a.x;
   const double ey = b.y - a.y;
   const double length_sq = ex * ex + ey * ey;
   double s = 0.0;
   if (length_sq > 0.0) s = std::clamp(((x.x - a.x) * ex + (x.y - a.y) * ey) / length_sq, 0.0, 1.0);
-  return std::hypot(x.x - (a.x + s * ex), x.y - (a.y + s * ey));
+  const double dx = x.x - (a.x + s * ex);
+  const double dy = x.y - (a.y + s * ey);
+  return dx * dx + dy * dy;
 }
+
+double distance_to_segment(Point x, Point a, Point b) { return std::sqrt(squared_distance_to_segment(x, a, b)); }
 
 // Shoelace area of a ring, any orientation, open or closed; always >= 0.
 double ring_area(const std::vector<Point>& ring) {
@@ -286,15 +291,16 @@ void check_coverage(const std::vector<Point>& path, const std::vector<Point>& po
   };
   // Exact nearest distance for every point within `reach` of some segment; the others stay
   // at infinity (or at a distance > reach) and get an exact full scan below.
-  std::vector<double> nearest(points.size(), kInfinity);
+  std::vector<double> nearest(points.size(), kInfinity);  // squared distances first
   for (std::size_t i = 0; i < segments; ++i) {
     const auto [a, b] = segment(i);
     grid.visit_near_segment(a, b, reach, [&](int index) {
       double& best = nearest[static_cast<std::size_t>(index)];
-      best = std::min(best, distance_to_segment(points[static_cast<std::size_t>(index)], a, b));
+      best = std::min(best, squared_distance_to_segment(points[static_cast<std::size_t>(index)], a, b));
     });
   }
   for (std::size_t k = 0; k < points.size(); ++k) {
+    nearest[k] = std::sqrt(nearest[k]);
     if (nearest[k] > reach) {
       for (std::size_t i = 0; i < segments; ++i) {
         const auto [a, b] = segment(i);
@@ -347,6 +353,7 @@ ValidationReport validate_plan(const ClaimedPlan& plan, const ValidationOptions&
   report.worst_coverage_gap = points.empty() ? 0.0 : -kInfinity;
 
   const std::vector<TrialPolicy> policies = trial_policies(std::max(options.random_trials, 0));
+  const ContactIndex contacts(plan.world, plan.radius);
   std::vector<Point> path;
   for (std::size_t trial_index = 0; trial_index < policies.size(); ++trial_index) {
     const int trial = static_cast<int>(trial_index);
@@ -358,7 +365,7 @@ ValidationReport validate_plan(const ClaimedPlan& plan, const ValidationOptions&
       check_position(path.back(), step.from, options.position_tolerance, trial, step_index, report, log);
       Point next;
       try {
-        next = drive_until_contact(plan.world, plan.radius, path.back(), step.heading + theta);
+        next = contacts.drive_until_contact(path.back(), step.heading + theta);
       } catch (const std::runtime_error& error) {
         throw std::runtime_error("validate_plan: trial " + std::to_string(trial) + " step " +
                                  std::to_string(step_index) + ": " + error.what());

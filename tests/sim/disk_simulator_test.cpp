@@ -246,5 +246,29 @@ TEST(DiskSimulator, RejectsInvalidArguments) {
   EXPECT_THROW(drive_until_contact(world, kRadius, {5, 5}, std::nan("")), std::invalid_argument);
 }
 
+TEST(ContactIndex, GivesExactlyTheBruteForceContacts) {
+  // A room with holes of varied size and a long thin wall, random rays from random
+  // wall-touching starts (found with the brute-force query itself).
+  const World world{{{{0, 0}, {30, 0}, {30, 20}, {12, 20}, {12, 14}, {11.5, 14}, {11.5, 20}, {0, 20}},
+                     {{5, 5}, {5, 6}, {6, 6}, {6, 5}},
+                     {{20, 3}, {20, 3.2}, {27, 3.2}, {27, 3}},
+                     {{15, 10}, {14, 12}, {17, 13}, {18, 11}}}};
+  const ContactIndex index(world, 0.3);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> angle(-3.2, 3.2);
+  Point x{1, 0.3};
+  int compared = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const double heading = angle(rng);
+    const Point brute = drive_until_contact(world, 0.3, x, heading);
+    const Point fast = index.drive_until_contact(x, heading);
+    ASSERT_EQ(brute.x, fast.x) << k;
+    ASSERT_EQ(brute.y, fast.y) << k;
+    x = brute;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 3000);
+}
+
 }  // namespace
 }  // namespace surecover::sim

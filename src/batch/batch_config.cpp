@@ -1,12 +1,15 @@
 // Purpose: YAML batch configuration reader with located errors (yaml-cpp).
 #include "batch/batch_config.h"
 
+#include "batch/hashing.h"
+#include "batch/job_record.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
 
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <map>
 #include <set>
@@ -26,28 +29,48 @@ class Reader {
                                          m.column >= 0 ? m.column + 1 : 0, key, message));
   }
 
-  // Rejects keys outside `allowed`, naming the first unknown one where it stands.
+  // Rejects keys outside `allowed` and keys given twice (yaml-cpp keeps both and lookups
+  // see only the first), naming the offending one where it stands.
   void only_keys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& where) const {
+    std::map<std::string, int> seen;  // key -> 1-based line of its first occurrence
     for (const auto& kv : map) {
-      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "?";
+      if (!kv.first.IsScalar()) fail(kv.first, where, "keys must be plain words");
+      const std::string key = kv.first.Scalar();
       if (!allowed.count(key)) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(kv.first, where.empty() ? key : where + "." + key, "unknown key (expected one of: " + list + ")");
+        fail(kv.first, qualified(where, key), "unknown key (expected one of: " + list + ")");
       }
+      const auto [it, inserted] = seen.emplace(key, kv.first.Mark().line + 1);
+      if (!inserted)
+        fail(kv.first, qualified(where, key), "duplicate key (first given on line " + std::to_string(it->second) + ")");
     }
   }
 
+  // A missing required key is reported at the start of its mapping.
   YAML::Node require(const YAML::Node& map, const std::string& key, const std::string& where) const {
     const YAML::Node n = map[key];
-    if (!n || n.IsNull()) fail(map, qualified(where, key), "required key is missing");
+    if (!given(n)) fail(map, qualified(where, key), "required key is missing");
     return n;
   }
 
+  // Present and not an explicit null (`key:` or `key: ~`): optional keys given as null
+  // count as absent, as in map files.
+  static bool given(const YAML::Node& n) { return n && !n.IsNull(); }
+
   double number(const YAML::Node& n, const std::string& key) const {
     double v = 0;
-    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) fail(n, key, "expected a number");
-    if (!std::isfinite(v)) fail(n, key, "must be finite");
+    if (!n.IsScalar()) fail(n, key, "expected a number");
+    if (!YAML::convert<double>::decode(n, v)) {
+      // Tell a number too large for a double (1e400) from text that is no number at all.
+      const std::string& t = n.Scalar();
+      const char* begin = t.data() + (!t.empty() && t[0] == '+' ? 1 : 0);
+      double parsed = 0;
+      const auto [end, ec] = std::from_chars(begin, t.data() + t.size(), parsed);
+      if (ec == std::errc::result_out_of_range && end == t.data() + t.size()) fail(n, key, "'" + t + "' is out of range");
+      fail(n, key, "expected a number, got '" + t + "'");
+    }
+    if (!std::isfinite(v)) fail(n, key, "must be finite, got '" + n.Scalar() + "'");
     return v;
   }
 
@@ -83,15 +106,24 @@ class Reader {
     std::vector<double> out;
     if (n.IsSequence()) {
       if (n.size() == 0) fail(n, key, "expected at least one error bound");
-      for (std::size_t i = 0; i < n.size(); ++i) out.push_back(theta(n[i], key));
+      for (std::size_t i = 0; i < n.size(); ++i) {
+        const std::string k = key + "[" + std::to_string(i) + "]";
+        const double v = theta(n[i], k);
+        if (std::find(out.begin(), out.end(), v) != out.end())
+          fail(n[i], k, "lists the value " + n[i].Scalar() + " twice");
+        out.push_back(v);
+      }
     } else if (n.IsMap()) {
       only_keys(n, {"from", "to", "step"}, key);
+      const YAML::Node to_node = require(n, "to", key);
+      const YAML::Node step_node = require(n, "step", key);
       const double from = theta(require(n, "from", key), key + ".from");
-      const double to = theta(require(n, "to", key), key + ".to");
-      const double step = positive(require(n, "step", key), key + ".step");
-      if (to < from) fail(n, key + ".to", "must be >= from");
-      const long count = std::lround(std::floor((to - from) / step + 1e-9));
-      if (count > 10000) fail(n, key + ".step", "gives more than 10000 values");
+      const double to = theta(to_node, key + ".to");
+      const double step = positive(step_node, key + ".step");
+      if (to < from) fail(to_node, key + ".to", "must be >= from");
+      const double span = std::floor((to - from) / step + 1e-9);
+      if (span >= 10000) fail(step_node, key + ".step", "gives more than 10000 values");
+      const long count = std::lround(span);
       for (long i = 0; i <= count; ++i) {
         // Round to 1e-9 degrees so that 0.5 + 0.1 * k prints as the user expects.
         out.push_back(std::round((from + static_cast<double>(i) * step) * 1e9) / 1e9);
@@ -123,19 +155,28 @@ class Reader {
 BatchConfig parse_batch_config(const std::string& text, const std::filesystem::path& file) {
   const std::string origin = file.string();
   const Reader r(origin);
-  YAML::Node root;
+  constexpr const char* kKeys = "name, robot, theta_max_deg, layers, environments, output";
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(io::located_message(origin, e.mark.line + 1, e.mark.column + 1, "", e.msg));
+    throw InputError(io::located_message(origin, e.mark.line >= 0 ? e.mark.line + 1 : 1,
+                                         e.mark.column >= 0 ? e.mark.column + 1 : 1, "", e.msg));
   }
+  if (documents.size() > 1) r.fail(documents[1], "", "expected one YAML document, found " + std::to_string(documents.size()));
+  // No document, or one that is only comments or `~`.
+  if (documents.empty() || documents[0].IsNull())
+    throw InputError(io::located_message(origin, 1, 1, "", std::string("file is empty (expected a mapping with keys ") + kKeys + ")"));
+  const YAML::Node root = documents[0];
   if (!root.IsMap()) {
-    if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(origin + ": file is empty");
-    r.fail(root, "", "expected a mapping with keys name, robot, theta_max_deg, layers, environments, output");
+    const YAML::Mark m = root.Mark();
+    throw InputError(io::located_message(origin, std::max(m.line + 1, 1), std::max(m.column + 1, 1), "",
+                                         std::string("expected a mapping with keys ") + kKeys));
   }
   r.only_keys(root, {"name", "robot", "theta_max_deg", "layers", "environments", "output"}, "");
   BatchConfig config;
   config.file = file;
+  config.sha256 = sha256_hex(text);
   config.name = r.string(r.require(root, "name", ""), "name");
   const std::filesystem::path base = file.parent_path();
   const auto resolve = [&](const std::string& p) {
@@ -144,14 +185,14 @@ BatchConfig parse_batch_config(const std::string& text, const std::filesystem::p
   };
 
   double radius = 0.3;
-  if (const YAML::Node robot = root["robot"]) {
+  if (const YAML::Node robot = root["robot"]; Reader::given(robot)) {
     if (!robot.IsMap()) r.fail(robot, "robot", "expected a mapping like { radius: 0.3 }");
     r.only_keys(robot, {"radius"}, "robot");
-    if (robot["radius"]) radius = r.positive(robot["radius"], "robot.radius");
+    if (Reader::given(robot["radius"])) radius = r.positive(robot["radius"], "robot.radius");
   }
   const std::vector<double> thetas = r.thetas(r.require(root, "theta_max_deg", ""), "theta_max_deg");
   std::vector<Layer> layers = table_one_layers();
-  if (const YAML::Node l = root["layers"]) layers = r.layers(l, "layers");
+  if (const YAML::Node l = root["layers"]; Reader::given(l)) layers = r.layers(l, "layers");
 
   const YAML::Node envs = r.require(root, "environments", "");
   if (!envs.IsSequence() || envs.size() == 0) r.fail(envs, "environments", "expected a non-empty list");
@@ -163,20 +204,33 @@ BatchConfig parse_batch_config(const std::string& text, const std::filesystem::p
     r.only_keys(e, {"name", "map", "start", "radius", "layers", "theta_max_deg"}, where);
     EnvironmentSpec spec;
     spec.name = r.string(r.require(e, "name", where), where + ".name");
-    if (spec.name.empty() || spec.name.find_first_of("/\\") != std::string::npos || spec.name[0] == '.')
-      r.fail(e["name"], where + ".name", "must be a non-empty file name (no '/', not starting with '.')");
+    // It names a folder: no separators, no hidden or special names, no control characters.
+    const bool control = std::any_of(spec.name.begin(), spec.name.end(), [](char c) {
+      return static_cast<unsigned char>(c) < 0x20 || c == 0x7f;
+    });
+    if (spec.name.empty() || spec.name.find_first_of("/\\") != std::string::npos || spec.name[0] == '.' || control)
+      r.fail(e["name"], where + ".name",
+             "must be a non-empty file name (no '/' or '\\', no control characters, not starting with '.')");
+    if (valid_utf8(spec.name) != spec.name) r.fail(e["name"], where + ".name", "must be UTF-8 text");
     if (!names.insert(spec.name).second) r.fail(e["name"], where + ".name", "duplicate environment name '" + spec.name + "'");
-    spec.map = resolve(r.string(r.require(e, "map", where), where + ".map"));
-    if (e["start"]) spec.start = r.point(e["start"], where + ".start");
-    spec.radius = e["radius"] ? r.positive(e["radius"], where + ".radius") : radius;
-    spec.layers = e["layers"] ? r.layers(e["layers"], where + ".layers") : layers;
-    spec.theta_max_deg = e["theta_max_deg"] ? r.thetas(e["theta_max_deg"], where + ".theta_max_deg") : thetas;
+    const std::string map = r.string(r.require(e, "map", where), where + ".map");
+    if (map.empty()) r.fail(e["map"], where + ".map", "must not be empty");
+    spec.map = resolve(map);
+    if (Reader::given(e["start"])) spec.start = r.point(e["start"], where + ".start");
+    spec.radius = Reader::given(e["radius"]) ? r.positive(e["radius"], where + ".radius") : radius;
+    spec.layers = Reader::given(e["layers"]) ? r.layers(e["layers"], where + ".layers") : layers;
+    spec.theta_max_deg =
+        Reader::given(e["theta_max_deg"]) ? r.thetas(e["theta_max_deg"], where + ".theta_max_deg") : thetas;
     config.environments.push_back(std::move(spec));
   }
-  if (const YAML::Node out = root["output"]) {
+  if (const YAML::Node out = root["output"]; Reader::given(out)) {
     if (!out.IsMap()) r.fail(out, "output", "expected a mapping like { dir: ../out/paper }");
     r.only_keys(out, {"dir"}, "output");
-    if (out["dir"]) config.output_dir = resolve(r.string(out["dir"], "output.dir"));
+    if (Reader::given(out["dir"])) {
+      const std::string dir = r.string(out["dir"], "output.dir");
+      if (dir.empty()) r.fail(out["dir"], "output.dir", "must not be empty");
+      config.output_dir = resolve(dir);
+    }
   }
   return config;
 }

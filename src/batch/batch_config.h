@@ -25,6 +25,7 @@ struct EnvironmentSpec {
 struct BatchConfig {
   std::string name;
   std::filesystem::path file;        // the config file as given
+  std::string sha256;                // of the text read (the manifest's config hash)
   std::vector<EnvironmentSpec> environments;
   std::optional<std::filesystem::path> output_dir;  // resolved against the config's folder
 };

@@ -12,6 +12,7 @@
 #include "io/plan_writer.h"
 #include "planner/plan/planner.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <ctime>
@@ -29,6 +30,8 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 constexpr const char* kManifestFormat = "surecover-batch/1";
+// What a successful run folder holds besides job.json (io::write_plan_outputs).
+constexpr const char* kRunOutputs[] = {"plan.json", "ccr.wkt", "ccr.geojson", "envelope.wkt"};
 
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);
@@ -81,15 +84,38 @@ PlannerOptions planner_options(const EnvironmentSpec& spec, const LoadedMap& map
 // Everything a job's result depends on, hashed: tool version, map bytes, parameters.
 std::string input_hash(const EnvironmentSpec& spec, const LoadedMap& map, double theta_deg) {
   const PlannerOptions o = planner_options(spec, map, theta_deg);
-  std::string text = std::string(kJobFormat) + "\nversion " + tool_version() + "\nmap " + map.sha256 +
-                     "\nradius " + io::format_double(o.robot_radius) + "\ntheta_deg " +
-                     io::format_double(theta_deg) + "\nmin_gain " + io::format_double(o.min_gain) +
-                     "\ncoverage_grid " + io::format_double(o.coverage_grid) + "\npoints " +
-                     std::to_string(o.points_per_circle) + " " + std::to_string(o.envelope_points_per_circle) +
-                     "\nlayers";
-  for (const Layer& l : o.layers) text += " " + io::format_double(l.length) + ":" + io::format_double(l.max_offset);
-  if (o.start) text += "\nstart " + io::format_double(o.start->x()) + "," + io::format_double(o.start->y());
+  // The map's name is in plan.json; it is the file's stem when the map does not name itself.
+  // Built piecewise: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
+  std::string text = kJobFormat;
+  const auto line = [&text](const char* key, const std::string& value) {
+    text += '\n';
+    text += key;
+    text += ' ';
+    text += value;
+  };
+  line("version", tool_version());
+  line("map", map.sha256);
+  line("map_name", map.map ? map.map->name : std::string());
+  line("radius", io::format_double(o.robot_radius));
+  line("theta_deg", io::format_double(theta_deg));
+  line("min_gain", io::format_double(o.min_gain));
+  line("coverage_grid", io::format_double(o.coverage_grid));
+  line("points", std::to_string(o.points_per_circle) + " " + std::to_string(o.envelope_points_per_circle));
+  text += "\nlayers";
+  for (const Layer& l : o.layers) {
+    text += ' ';
+    text += io::format_double(l.length);
+    text += ':';
+    text += io::format_double(l.max_offset);
+  }
+  if (o.start) line("start", io::format_double(o.start->x()) + "," + io::format_double(o.start->y()));
   return sha256_hex(text);
+}
+
+// JSON text of a record or manifest. Strings that are not UTF-8 (paths from the command
+// line or the config) get U+FFFD instead of making nlohmann throw.
+std::string json_text(const json& j) {
+  return j.dump(1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 fs::path run_dir(const fs::path& out, const std::string& env, double theta) {
@@ -121,9 +147,15 @@ fs::path temporary_dir(const fs::path& final_dir) {
           std::to_string(counter++));
 }
 
-// Removes run folders that a killed batch left half-written.
+// Removes run folders that a killed batch left half-written, and the temporaries of the
+// top-level files (".summary.csv.tmp.PID.N" from io::write_file_atomically).
 void remove_stale_temporaries(const fs::path& out) {
   std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(out, ec)) {
+    const std::string name = entry.path().filename().string();
+    for (const char* file : {".summary.csv.tmp.", ".timings.csv.tmp.", ".manifest.json.tmp.", "..writable.tmp."})
+      if (name.rfind(file, 0) == 0 && entry.is_regular_file()) fs::remove(entry.path(), ec);
+  }
   const fs::path runs = out / "runs";
   if (!fs::is_directory(runs, ec)) return;
   for (const auto& env : fs::directory_iterator(runs, ec)) {
@@ -175,10 +207,10 @@ JobRecord run_job(const BatchConfig& config, const Job& job, const LoadedMap& ma
     r.timings_s = result.timings_s;
   } catch (const std::exception& e) {
     r.status = "failed";
-    r.error = io::one_line(e.what());
+    r.error = valid_utf8(io::one_line(e.what()));
   }
   r.timings_s["wall"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  io::write_file_atomically(temp / "job.json", to_json(r).dump(1, ' ') + "\n");
+  io::write_file_atomically(temp / "job.json", json_text(to_json(r)));
   publish(temp, final_dir);
   return r;
 }
@@ -196,6 +228,21 @@ json environment_json(const EnvironmentSpec& spec, const LoadedMap& map) {
 void write_tables(const fs::path& out, const std::vector<JobRecord>& records) {
   io::write_file_atomically(out / "summary.csv", summary_csv(records));
   io::write_file_atomically(out / "timings.csv", timings_csv(records));
+}
+
+// Two manifests' environments describe the same jobs: names, map contents and parameters
+// agree. Map paths may differ (shards run from other folders or machines).
+bool same_environments(const json& a, const json& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    json x = a[i], y = b[i];
+    for (const char* local : {"map", "map_error"}) {
+      x.erase(local);
+      y.erase(local);
+    }
+    if (x != y) return false;
+  }
+  return true;
 }
 
 void make_output_dir(const fs::path& out) {
@@ -233,9 +280,13 @@ BatchOutcome run_batch(const BatchConfig& config, const BatchOptions& options) {
       const fs::path dir = run_dir(options.out, spec.name, jobs[i].theta_max_deg);
       std::optional<JobRecord> old = read_record(dir);
       std::error_code ec;
-      if (old && old->status == "ok" && old->input_sha256 == hashes[i] && fs::exists(dir / "plan.json", ec) &&
-          fs::exists(dir / "ccr.wkt", ec)) {
-        old->environment_index = jobs[i].environment;  // the config may have been reordered
+      const bool complete = std::all_of(std::begin(kRunOutputs), std::end(kRunOutputs),
+                                        [&](const char* f) { return fs::is_regular_file(dir / f, ec); });
+      if (old && old->status == "ok" && old->input_sha256 == hashes[i] && complete) {
+        if (old->environment_index != jobs[i].environment) {  // the config was reordered
+          old->environment_index = jobs[i].environment;
+          io::write_file_atomically(dir / "job.json", json_text(to_json(*old)));
+        }
         records[i] = std::move(old);
         ++outcome.skipped;
         progress.finished(*records[i], true);
@@ -250,7 +301,9 @@ BatchOutcome run_batch(const BatchConfig& config, const BatchOptions& options) {
   const int planner_threads = std::max(1, jobs_threads / workers);
   std::atomic<std::size_t> next{0};
   std::mutex error_mutex;
-  std::optional<io::InputError> fatal;  // an output error stops the batch
+  // An output error stops the batch. Anything else escaping a job (it should not) is kept
+  // too: an exception leaving a worker thread would terminate the process.
+  std::exception_ptr fatal;
   const auto worker = [&] {
     for (std::size_t k = next++; k < pending.size(); k = next++) {
       {
@@ -261,9 +314,9 @@ BatchOutcome run_batch(const BatchConfig& config, const BatchOptions& options) {
       try {
         records[i] = run_job(config, jobs[i], maps[jobs[i].environment], hashes[i], options.out, planner_threads);
         progress.finished(*records[i], false);
-      } catch (const io::InputError& e) {
+      } catch (...) {
         const std::lock_guard lock(error_mutex);
-        if (!fatal) fatal = e;
+        if (!fatal) fatal = std::current_exception();
       }
     }
   };
@@ -272,7 +325,7 @@ BatchOutcome run_batch(const BatchConfig& config, const BatchOptions& options) {
   worker();
   for (auto& t : pool) t.join();
   progress.done();
-  if (fatal) throw *fatal;
+  if (fatal) std::rethrow_exception(fatal);
 
   std::vector<JobRecord> done;
   for (auto& r : records) {
@@ -291,7 +344,7 @@ BatchOutcome run_batch(const BatchConfig& config, const BatchOptions& options) {
       {"format", kManifestFormat},
       {"tool_version", tool_version()},
       {"config", {{"name", config.name}, {"file", config.file.string()},
-                  {"sha256", sha256_hex(io::read_file(config.file))}}},
+                  {"sha256", config.sha256.empty() ? sha256_hex(io::read_file(config.file)) : config.sha256}}},
       {"environments", environments},
       {"shard", options.shard ? std::to_string(options.shard->index) + "/" + std::to_string(options.shard->count) : "1/1"},
       {"jobs", {{"total", all.size()}, {"this_run", outcome.jobs}, {"ran", outcome.ran},
@@ -303,68 +356,107 @@ BatchOutcome run_batch(const BatchConfig& config, const BatchOptions& options) {
       {"threads", jobs_threads},
       {"peak_rss_mb", peak_rss_mb()},
   };
-  io::write_file_atomically(options.out / "manifest.json", manifest.dump(1, ' ') + "\n");
+  io::write_file_atomically(options.out / "manifest.json", json_text(manifest));
   return outcome;
 }
 
 BatchOutcome merge_results(const std::vector<fs::path>& shards, const fs::path& out) {
   const auto t0 = std::chrono::steady_clock::now();
   if (shards.empty()) throw io::InputError("merge: no shard directories given");
-  make_output_dir(out);
-  nlohmann::ordered_json first;
-  std::vector<JobRecord> records;
-  std::set<std::pair<std::size_t, double>> seen;
-  BatchOutcome outcome;
-  std::vector<std::string> sources;
+  // Every manifest is read and checked before anything is written.
+  std::vector<json> manifests;
   for (const fs::path& dir : shards) {
-    nlohmann::ordered_json manifest;
+    const fs::path file = dir / "manifest.json";
+    json manifest;
     try {
-      manifest = nlohmann::ordered_json::parse(io::read_file(dir / "manifest.json"));
+      manifest = json::parse(io::read_file(file));
     } catch (const io::InputError&) {
       throw;
     } catch (const std::exception& e) {
-      throw io::InputError((dir / "manifest.json").string() + ": not a batch manifest: " + e.what());
+      throw io::InputError(file.string() + ": not a batch manifest: " + e.what());
     }
-    if (manifest.value("format", "") != kManifestFormat)
-      throw io::InputError((dir / "manifest.json").string() + ": not a " + kManifestFormat + " manifest");
-    if (first.is_null()) first = manifest;
-    else if (manifest["config"]["sha256"] != first["config"]["sha256"] ||
-             manifest["environments"] != first["environments"])
-      throw io::InputError(dir.string() + ": comes from a different config or maps than " + shards.front().string());
-    sources.push_back(dir.string());
-    for (const auto& env : manifest["environments"]) {
-      const std::string name = env["name"].get<std::string>();
-      std::error_code ec;
-      const fs::path env_dir = dir / "runs" / name;
-      if (!fs::is_directory(env_dir, ec)) continue;
-      for (const auto& entry : fs::directory_iterator(env_dir, ec)) {
-        const std::string folder = entry.path().filename().string();
-        if (!entry.is_directory() || folder.rfind("theta_", 0) != 0) continue;
-        const std::optional<JobRecord> r = read_record(entry.path());
-        if (!r) continue;
-        if (!seen.insert({r->environment_index, r->theta_max_deg}).second)
-          throw io::InputError(entry.path().string() + ": the same job is in two shards");
-        const fs::path final_dir = out / "runs" / name / folder;
-        fs::create_directories(final_dir.parent_path(), ec);
-        const fs::path temp = temporary_dir(final_dir);
-        fs::copy(entry.path(), temp, fs::copy_options::recursive, ec);
-        if (ec) throw io::InputError(temp.string() + ": cannot copy the run: " + ec.message());
-        publish(temp, final_dir);
-        if (r->status != "ok") ++outcome.failed;
-        records.push_back(*r);
+    if (!manifest.is_object() || !manifest.contains("format") || manifest["format"] != kManifestFormat ||
+        !manifest.contains("environments") || !manifest["environments"].is_array() || !manifest.contains("config"))
+      throw io::InputError(file.string() + ": not a " + kManifestFormat + " manifest");
+    if (!manifests.empty()) {
+      const json& first = manifests.front();
+      if (manifest["config"].value("sha256", "") != first["config"].value("sha256", "") ||
+          !same_environments(manifest["environments"], first["environments"]))
+        throw io::InputError(dir.string() + ": comes from a different config or maps than " + shards.front().string());
+      if (manifest.value("tool_version", "") != first.value("tool_version", ""))
+        throw io::InputError(dir.string() + ": made by surecover " + manifest.value("tool_version", "?") + ", " +
+                             shards.front().string() + " by " + first.value("tool_version", "?"));
+    }
+    manifests.push_back(std::move(manifest));
+  }
+  make_output_dir(out);
+  remove_stale_temporaries(out);
+
+  // The config's jobs, in order, from the (common) environments of the manifests.
+  struct MergeJob {
+    std::size_t environment;
+    std::string name;
+    double theta;
+  };
+  std::vector<MergeJob> all;
+  try {
+    const json& envs = manifests.front()["environments"];
+    for (std::size_t e = 0; e < envs.size(); ++e)
+      for (const auto& theta : envs[e].at("theta_max_deg")) all.push_back({e, envs[e].at("name").get<std::string>(), theta.get<double>()});
+  } catch (const std::exception& e) {
+    throw io::InputError((shards.front() / "manifest.json").string() + ": environments: " + e.what());
+  }
+
+  std::vector<JobRecord> records;
+  std::vector<bool> seen(all.size(), false);
+  BatchOutcome outcome;
+  std::vector<std::string> sources;
+  for (std::size_t s = 0; s < shards.size(); ++s) {
+    const fs::path& dir = shards[s];
+    // Only the jobs of the shard the directory says it holds: a folder reused for another
+    // shard, or an older config, may hold runs of other jobs.
+    Shard shard;
+    const std::string shard_text = manifests[s].value("shard", "1/1");
+    if (shard_text != "merged") {
+      try {
+        shard = parse_shard(shard_text);
+      } catch (const io::InputError&) {
+        throw io::InputError((dir / "manifest.json").string() + ": shard: expected K/N, got '" + shard_text + "'");
       }
     }
+    sources.push_back(dir.string());
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      if (static_cast<int>(i % static_cast<std::size_t>(shard.count)) != shard.index - 1) continue;
+      const fs::path run = dir / "runs" / all[i].name / theta_folder(all[i].theta);
+      std::optional<JobRecord> r = read_record(run);
+      if (!r || r->environment != all[i].name || r->theta_max_deg != all[i].theta) continue;  // not run
+      if (seen[i]) throw io::InputError(run.string() + ": the same job is in two shards");
+      seen[i] = true;
+      r->environment_index = all[i].environment;
+      std::error_code ec;
+      const fs::path final_dir = run_dir(out, all[i].name, all[i].theta);
+      fs::create_directories(final_dir.parent_path(), ec);
+      if (ec) throw io::InputError(final_dir.parent_path().string() + ": cannot create: " + ec.message());
+      const fs::path temp = temporary_dir(final_dir);
+      fs::copy(run, temp, fs::copy_options::recursive, ec);
+      if (ec) throw io::InputError(temp.string() + ": cannot copy the run: " + ec.message());
+      publish(temp, final_dir);
+      if (r->status != "ok") ++outcome.failed;
+      records.push_back(std::move(*r));
+    }
   }
-  outcome.jobs = outcome.ran = records.size();
+  outcome.jobs = all.size();
+  outcome.ran = records.size();
+  outcome.missing = all.size() - records.size();
   write_tables(out, records);
   outcome.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  json manifest = first;
+  json manifest = manifests.front();
   manifest["shard"] = "merged";
   manifest["merged_from"] = sources;
-  manifest["jobs"] = {{"total", first["jobs"]["total"]}, {"this_run", records.size()},
-                      {"failed", outcome.failed}};
+  manifest["jobs"] = {{"total", all.size()}, {"this_run", records.size()}, {"failed", outcome.failed},
+                      {"missing", outcome.missing}};
   manifest["finished_at"] = utc_now();
-  io::write_file_atomically(out / "manifest.json", manifest.dump(1, ' ') + "\n");
+  io::write_file_atomically(out / "manifest.json", json_text(manifest));
   return outcome;
 }
 

@@ -27,6 +27,7 @@ struct BatchOutcome {
   std::size_t ran = 0;
   std::size_t skipped = 0;  // up to date (resume)
   std::size_t failed = 0;
+  std::size_t missing = 0;  // merge: jobs of the config found in none of the shards
   double wall_s = 0.0;
 };
 
@@ -35,8 +36,11 @@ struct BatchOutcome {
 BatchOutcome run_batch(const BatchConfig& config, const BatchOptions& options);
 
 // `surecover merge`: combines shard result directories of one config into `out`, which
-// then equals the result directory of one unsharded run (summary.csv byte for byte).
-// Throws io::InputError when a directory is not a batch result or the configs differ.
+// then equals the result directory of one unsharded run (summary.csv byte for byte) when
+// the shards hold every job (else `missing` counts the absent ones). Only the jobs of the
+// shard named in each directory's manifest are taken. Throws io::InputError, before
+// writing anything, when a directory is not a batch result or the configs, maps or tool
+// versions differ.
 BatchOutcome merge_results(const std::vector<std::filesystem::path>& shards,
                            const std::filesystem::path& out);
 

@@ -81,6 +81,34 @@ std::string csv_field(const std::string& text) {
   return out + "\"";
 }
 
+std::string valid_utf8(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  const auto continuation = [&](std::size_t i) { return i < text.size() && (byte(i) & 0xC0) == 0x80; };
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char c = byte(i);
+    std::size_t n = 0;  // length of a well-formed sequence starting at i (0: none)
+    if (c < 0x80) n = 1;
+    else if (c >= 0xC2 && c <= 0xDF) n = continuation(i + 1) ? 2 : 0;
+    else if (c >= 0xE0 && c <= 0xEF) {
+      const unsigned char lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;  // no overlongs, no surrogates
+      n = i + 1 < text.size() && byte(i + 1) >= lo && byte(i + 1) <= hi && continuation(i + 2) ? 3 : 0;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      const unsigned char lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;  // <= U+10FFFF
+      n = i + 1 < text.size() && byte(i + 1) >= lo && byte(i + 1) <= hi && continuation(i + 2) && continuation(i + 3) ? 4 : 0;
+    }
+    if (n == 0) {
+      out += "\xEF\xBF\xBD";
+      ++i;
+    } else {
+      out.append(text, i, n);
+      i += n;
+    }
+  }
+  return out;
+}
+
 std::string summary_csv(std::vector<JobRecord> records) {
   sort_records(records);
   std::string out =
@@ -108,7 +136,8 @@ std::string timings_csv(std::vector<JobRecord> records) {
     out += csv_field(r.environment) + "," + format_double(r.theta_max_deg) + "," + r.status;
     for (const std::string& p : phases()) {
       const auto it = r.timings_s.find(p);
-      out += "," + (it == r.timings_s.end() ? std::string() : format_double(it->second));
+      out += ',';
+      if (it != r.timings_s.end()) out += format_double(it->second);
     }
     out += "\n";
   }

@@ -42,4 +42,8 @@ std::string timings_csv(std::vector<JobRecord> records);
 // RFC 4180 field: quoted when it holds a comma, quote or line break.
 std::string csv_field(const std::string& text);
 
+// `text` with every byte that is not part of a well-formed UTF-8 sequence replaced by
+// U+FFFD: error messages echo file names and file content, and JSON needs UTF-8.
+std::string valid_utf8(const std::string& text);
+
 }  // namespace surecover::batch

@@ -33,6 +33,8 @@ int run_batch_command(const BatchArgs& args) {
     if (!args.out.empty()) options.out = args.out;
     else if (config.output_dir) options.out = *config.output_dir;
     else throw io::InputError(args.config + ": output.dir: not set and no --out given");
+    if (args.jobs < 0)
+      throw io::InputError("--jobs: expected a number of threads >= 1 (or 0 for all cores), got " + std::to_string(args.jobs));
     options.jobs = args.jobs > 0 ? args.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     if (!args.shard.empty()) options.shard = batch::parse_shard(args.shard);
     options.resume = args.resume;
@@ -71,7 +73,10 @@ void add_merge_command(CLI::App& app, int& exit_code) {
       std::vector<std::filesystem::path> dirs(shards->begin(), shards->end());
       const batch::BatchOutcome o = batch::merge_results(dirs, *out);
       report("surecover merge", o, *out);
-      exit_code = o.failed > 0 ? kExitFailure : kExitOk;
+      if (o.missing > 0)
+        std::cerr << "surecover merge: warning: " << o.missing << " of " << o.jobs
+                  << " jobs are in none of the shards (a shard not given, not run or not finished)\n";
+      exit_code = o.failed > 0 || o.missing > 0 ? kExitFailure : kExitOk;
     } catch (const io::InputError& e) {
       std::cerr << "surecover merge: error: " << io::one_line(e.what()) << "\n";
       exit_code = kExitBadInput;

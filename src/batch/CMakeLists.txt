@@ -8,6 +8,6 @@ add_custom_target(surecover_version_file
 surecover_library(surecover_batch
   SOURCES batch_config.cpp hashing.cpp job.cpp job_record.cpp progress.cpp batch_runner.cpp
           ${version_cpp}
-  PUBLIC_DEPS surecover_io
+  PUBLIC_DEPS surecover_io surecover_validate
   PRIVATE_DEPS yaml-cpp::yaml-cpp OpenSSL::Crypto)
 add_dependencies(surecover_batch surecover_version_file)

@@ -5,6 +5,7 @@
 #include "batch/hashing.h"
 #include "batch/job_record.h"
 #include "batch/version.h"
+#include "validate/run_validation.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
 #include "io/map_reader.h"
@@ -167,8 +168,31 @@ void remove_stale_temporaries(const fs::path& out) {
   }
 }
 
+// Runs the independent simulator on a run folder's plan.
+JobValidation validate_folder(const fs::path& dir, const JobValidation& request) {
+  sim::ValidationOptions options;
+  options.random_trials = validate::random_trials_for(request.trials);
+  options.region_points = request.points;
+  options.seed = request.seed;
+  const validate::RunValidation v = validate::validate_run(dir, options);
+  JobValidation out = request;
+  out.trials_run = v.report.trials;
+  out.steps_simulated = v.report.steps_simulated;
+  out.violations = v.report.violation_count;
+  out.worst_position_error = v.report.worst_position_error;
+  out.coverage_margin = -v.report.worst_coverage_gap;
+  return out;
+}
+
+// A run's files could not be written (disk full, unwritable folder): fatal for the batch,
+// unlike a job's own failure, which is recorded.
+struct OutputError : io::InputError {
+  using io::InputError::InputError;
+};
+
 JobRecord run_job(const BatchConfig& config, const Job& job, const LoadedMap& map,
-                  const std::string& hash, const fs::path& out, int planner_threads) {
+                  const std::string& hash, const fs::path& out, int planner_threads,
+                  const std::optional<JobValidation>& validation) {
   const EnvironmentSpec& spec = config.environments[job.environment];
   JobRecord r;
   r.environment = spec.name;
@@ -194,7 +218,11 @@ JobRecord run_job(const BatchConfig& config, const Job& job, const LoadedMap& ma
     } catch (const GeometryError& e) {
       throw io::InputError(spec.map.string() + ": " + e.what());
     }
-    io::write_plan_outputs(temp, map.map->name, map.map->environment, options, result);
+    try {
+      io::write_plan_outputs(temp, map.map->name, map.map->environment, options, result);
+    } catch (const io::InputError& e) {
+      throw OutputError(e.what());
+    }
     r.status = "ok";
     r.coverage_ratio = result.coverage_ratio;
     r.ccr_area = result.ccr_area;
@@ -205,12 +233,25 @@ JobRecord run_job(const BatchConfig& config, const Job& job, const LoadedMap& ma
     r.steps = result.steps.size();
     r.plan_length = result.plan_length;
     r.timings_s = result.timings_s;
+    if (validation) {
+      const auto tv = std::chrono::steady_clock::now();
+      r.validation = validate_folder(temp, *validation);
+      r.timings_s["validation"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - tv).count();
+    }
+  } catch (const OutputError&) {
+    fs::remove_all(temp, ec);
+    throw;  // the disk, not the job, failed: stop the batch, keep the earlier run folder
   } catch (const std::exception& e) {
     r.status = "failed";
     r.error = valid_utf8(io::one_line(e.what()));
   }
   r.timings_s["wall"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  io::write_file_atomically(temp / "job.json", json_text(to_json(r)));
+  try {
+    io::write_file_atomically(temp / "job.json", json_text(to_json(r)));
+  } catch (...) {
+    fs::remove_all(temp, ec);
+    throw;
+  }
   publish(temp, final_dir);
   return r;
 }
@@ -272,6 +313,7 @@ BatchOutcome run_batch(const BatchConfig& config, const BatchOptions& options) {
   std::vector<std::optional<JobRecord>> records(jobs.size());
   std::vector<std::string> hashes(jobs.size());
   std::vector<std::size_t> pending;
+  std::vector<bool> validate_only(jobs.size(), false);  // kept by --resume, validated now
   Progress progress(options.progress, jobs.size());
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     const EnvironmentSpec& spec = config.environments[jobs[i].environment];
@@ -287,9 +329,16 @@ BatchOutcome run_batch(const BatchConfig& config, const BatchOptions& options) {
           old->environment_index = jobs[i].environment;
           io::write_file_atomically(dir / "job.json", json_text(to_json(*old)));
         }
+        const bool needs_validation =
+            options.validate && (!old->validation || !old->validation->same_request(*options.validate));
         records[i] = std::move(old);
         ++outcome.skipped;
-        progress.finished(*records[i], true);
+        if (needs_validation) {
+          validate_only[i] = true;
+          pending.push_back(i);
+        } else {
+          progress.finished(*records[i], true);
+        }
         continue;
       }
     }
@@ -312,7 +361,16 @@ BatchOutcome run_batch(const BatchConfig& config, const BatchOptions& options) {
       }
       const std::size_t i = pending[k];
       try {
-        records[i] = run_job(config, jobs[i], maps[jobs[i].environment], hashes[i], options.out, planner_threads);
+        if (validate_only[i]) {
+          JobRecord r = *records[i];
+          const fs::path dir = run_dir(options.out, r.environment, r.theta_max_deg);
+          r.validation = validate_folder(dir, *options.validate);
+          io::write_file_atomically(dir / "job.json", json_text(to_json(r)));
+          records[i] = std::move(r);
+        } else {
+          records[i] = run_job(config, jobs[i], maps[jobs[i].environment], hashes[i], options.out,
+                               planner_threads, options.validate);
+        }
         progress.finished(*records[i], false);
       } catch (...) {
         const std::lock_guard lock(error_mutex);
@@ -331,9 +389,11 @@ BatchOutcome run_batch(const BatchConfig& config, const BatchOptions& options) {
   for (auto& r : records) {
     if (!r) continue;
     if (r->status != "ok") ++outcome.failed;
+    if (r->validation && r->validation->violations > 0) ++outcome.violated;
     done.push_back(std::move(*r));
   }
-  outcome.ran = pending.size();
+  outcome.ran = static_cast<std::size_t>(
+      std::count_if(pending.begin(), pending.end(), [&](std::size_t i) { return !validate_only[i]; }));
   write_tables(options.out, done);
   outcome.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

@@ -7,6 +7,7 @@
 
 #include "batch/batch_config.h"
 #include "batch/job.h"
+#include "batch/job_record.h"
 #include "batch/progress.h"
 
 #include <filesystem>
@@ -20,6 +21,10 @@ struct BatchOptions {
   std::optional<Shard> shard;  // run only this shard's jobs
   bool resume = false;         // keep finished runs whose inputs hash the same
   ProgressMode progress = ProgressMode::kAuto;
+  // With a value: run each plan in the independent simulator (trials, points, seed of the
+  // request) and record the result in job.json and summary.csv. Runs kept by --resume are
+  // validated too when their record lacks this request.
+  std::optional<JobValidation> validate;
 };
 
 struct BatchOutcome {
@@ -28,6 +33,7 @@ struct BatchOutcome {
   std::size_t skipped = 0;  // up to date (resume)
   std::size_t failed = 0;
   std::size_t missing = 0;  // merge: jobs of the config found in none of the shards
+  std::size_t violated = 0;  // validated runs with at least one violation
   double wall_s = 0.0;
 };
 

@@ -30,7 +30,7 @@ const std::vector<std::string>& phases() {
 nlohmann::ordered_json to_json(const JobRecord& r) {
   nlohmann::ordered_json timings = nlohmann::ordered_json::object();
   for (const auto& [k, v] : r.timings_s) timings[k] = v;
-  return {{"format", kJobFormat},
+  nlohmann::ordered_json out = {{"format", kJobFormat},
           {"environment", r.environment},
           {"environment_index", r.environment_index},
           {"theta_max_deg", r.theta_max_deg},
@@ -47,6 +47,14 @@ nlohmann::ordered_json to_json(const JobRecord& r) {
           {"steps", r.steps},
           {"plan_length", r.plan_length},
           {"timings_s", timings}};
+  if (r.validation) {
+    const JobValidation& v = *r.validation;
+    out["validation"] = {{"trials", v.trials}, {"points", v.points}, {"seed", v.seed},
+                         {"trials_run", v.trials_run}, {"steps_simulated", v.steps_simulated},
+                         {"violations", v.violations}, {"worst_position_error", v.worst_position_error},
+                         {"coverage_margin", v.coverage_margin}};
+  }
+  return out;
 }
 
 JobRecord record_from_json(const nlohmann::json& j) {
@@ -68,6 +76,19 @@ JobRecord record_from_json(const nlohmann::json& j) {
   r.steps = j.at("steps").get<std::size_t>();
   r.plan_length = j.at("plan_length").get<double>();
   for (const auto& [k, v] : j.at("timings_s").items()) r.timings_s[k] = v.get<double>();
+  if (j.contains("validation")) {
+    const auto& v = j.at("validation");
+    JobValidation val;
+    val.trials = v.at("trials").get<int>();
+    val.points = v.at("points").get<int>();
+    val.seed = v.at("seed").get<std::uint64_t>();
+    val.trials_run = v.at("trials_run").get<int>();
+    val.steps_simulated = v.at("steps_simulated").get<long>();
+    val.violations = v.at("violations").get<int>();
+    val.worst_position_error = v.at("worst_position_error").get<double>();
+    val.coverage_margin = v.at("coverage_margin").get<double>();
+    r.validation = val;
+  }
   return r;
 }
 
@@ -113,7 +134,9 @@ std::string summary_csv(std::vector<JobRecord> records) {
   sort_records(records);
   std::string out =
       "environment,theta_max_deg,radius,status,coverage_ratio,ccr_area,free_area,envelope_ratio,"
-      "nodes,edges,steps,plan_length,error\n";
+      "nodes,edges,steps,plan_length,error";
+  const bool validated = std::any_of(records.begin(), records.end(), [](const JobRecord& r) { return r.validation.has_value(); });
+  out += validated ? ",validation_trials,validation_points,violations\n" : "\n";
   for (const JobRecord& r : records) {
     const bool ok = r.status == "ok";
     const auto num = [ok](double v) { return ok ? format_double(v) : std::string(); };
@@ -122,7 +145,14 @@ std::string summary_csv(std::vector<JobRecord> records) {
            format_double(r.radius) + "," + r.status + "," + num(r.coverage_ratio) + "," +
            num(r.ccr_area) + "," + num(r.free_area) + "," + num(r.envelope_ratio) + "," +
            count(r.nodes) + "," + count(r.edges) + "," + count(r.steps) + "," +
-           num(r.plan_length) + "," + csv_field(r.error) + "\n";
+           num(r.plan_length) + "," + csv_field(r.error);
+    if (validated) {
+      out += r.validation ? "," + std::to_string(r.validation->trials_run) + "," +
+                                std::to_string(r.validation->points) + "," +
+                                std::to_string(r.validation->violations)
+                          : ",,,";
+    }
+    out += "\n";
   }
   return out;
 }

@@ -3,7 +3,9 @@
 // whatever the threads, shards or resumes).
 #pragma once
 
+#include <cstdint>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -11,6 +13,21 @@
 namespace surecover::batch {
 
 inline constexpr const char* kJobFormat = "surecover-job/1";
+
+// What `batch --validate` found when the independent simulator ran the plan.
+struct JobValidation {
+  int trials = 0;            // trials requested per run
+  int points = 0;            // region points sampled
+  std::uint64_t seed = 1;
+  int trials_run = 0;
+  long steps_simulated = 0;
+  int violations = 0;
+  double worst_position_error = 0.0;  // metres
+  double coverage_margin = 0.0;       // metres: rho minus the largest point-to-path distance
+  bool same_request(const JobValidation& o) const {
+    return trials == o.trials && points == o.points && seed == o.seed;
+  }
+};
 
 struct JobRecord {
   std::string environment;
@@ -29,13 +46,16 @@ struct JobRecord {
   std::size_t steps = 0;
   double plan_length = 0.0;
   std::map<std::string, double> timings_s;  // planner phases, plus "wall"
+  std::optional<JobValidation> validation;  // with batch --validate
 };
 
 nlohmann::ordered_json to_json(const JobRecord& record);
 // Throws std::runtime_error when the JSON is not a job record.
 JobRecord record_from_json(const nlohmann::json& json);
 
-// Sorted by environment order, then theta. The header row is always written.
+// Sorted by environment order, then theta. The header row is always written; when any
+// record was validated, the columns validation_trials, validation_points and violations
+// follow `error`.
 std::string summary_csv(std::vector<JobRecord> records);
 std::string timings_csv(std::vector<JobRecord> records);
 

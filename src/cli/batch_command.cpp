@@ -19,6 +19,9 @@ struct BatchArgs {
   std::string shard;
   bool resume = false;
   bool quiet = false;
+  bool validate = false;
+  int validate_trials = 200;
+  int validate_points = 1000;
 };
 
 void report(const char* what, const batch::BatchOutcome& o, const std::string& out) {
@@ -38,10 +41,20 @@ int run_batch_command(const BatchArgs& args) {
     options.jobs = args.jobs > 0 ? args.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     if (!args.shard.empty()) options.shard = batch::parse_shard(args.shard);
     options.resume = args.resume;
+    if (args.validate) {
+      if (args.validate_trials < 4) throw io::InputError("--validate-trials: must be >= 4");
+      if (args.validate_points < 0) throw io::InputError("--validate-points: must be >= 0");
+      batch::JobValidation request;
+      request.trials = args.validate_trials;
+      request.points = args.validate_points;
+      options.validate = request;
+    }
     options.progress = args.quiet ? batch::ProgressMode::kQuiet : batch::ProgressMode::kAuto;
     const batch::BatchOutcome outcome = batch::run_batch(config, options);
     if (!args.quiet) report("surecover batch", outcome, options.out.string());
-    return outcome.failed > 0 ? kExitFailure : kExitOk;
+    if (!args.quiet && outcome.violated > 0)
+      std::cout << "surecover batch: " << outcome.violated << " runs violate their claims (see summary.csv)\n";
+    return outcome.failed > 0 || outcome.violated > 0 ? kExitFailure : kExitOk;
   } catch (const io::InputError& e) {
     std::cerr << "surecover batch: error: " << io::one_line(e.what()) << "\n";
     return kExitBadInput;
@@ -59,6 +72,9 @@ void add_batch_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--shard", args->shard, "Run only the K-th of N shares of the jobs, K/N");
   cmd->add_flag("--resume", args->resume, "Keep finished runs whose map, parameters and tool version are unchanged");
   cmd->add_flag("--quiet", args->quiet, "No progress output");
+  cmd->add_flag("--validate", args->validate, "Run every plan in the independent simulator and add its findings to summary.csv");
+  cmd->add_option("--validate-trials", args->validate_trials, "Simulated executions per run with --validate")->capture_default_str();
+  cmd->add_option("--validate-points", args->validate_points, "Region points checked per run with --validate")->capture_default_str();
   cmd->callback([args, &exit_code] { exit_code = run_batch_command(*args); });
 }
 

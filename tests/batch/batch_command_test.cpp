@@ -140,6 +140,32 @@ TEST_F(BatchCommand, GoodRunExitsZeroAndUsesTheConfigsOutputDir) {
   EXPECT_EQ(dir_.entries(dir_ / "results/here/runs/square/theta_4.0"), kRunFiles);
 }
 
+TEST_F(BatchCommand, ValidateAddsSimulatorFindingsAndResumeValidatesWithoutReplanning) {
+  dir_.write("sweep.yaml", config_text("checked", {{"square", kSquare}, {"l", kLShape}}, "[3.0]"));
+  const std::string out = (dir_ / "out").string();
+  const Outcome r = surecover({"batch", (dir_ / "sweep.yaml").string(), "--out", out, "--validate",
+                               "--validate-trials", "10", "--validate-points", "200"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string summary = slurp(dir_ / "out" / "summary.csv");
+  EXPECT_NE(summary.find(",error,validation_trials,validation_points,violations\n"), std::string::npos) << summary;
+  EXPECT_NE(summary.find(",10,200,0\n"), std::string::npos) << summary;  // 4 fixed + 2 x 3 random
+  const json job = json::parse(slurp(dir_ / "out/runs/square/theta_3.0/job.json"));
+  EXPECT_EQ(job["validation"]["violations"], 0);
+  EXPECT_GT(job["validation"]["steps_simulated"].get<long>(), 0);
+  const std::string plan_before = slurp(dir_ / "out/runs/square/theta_3.0/plan.json");
+  // A different request validates the kept runs again without planning them again.
+  const Outcome again = surecover({"batch", (dir_ / "sweep.yaml").string(), "--out", out, "--resume",
+                                   "--validate", "--validate-trials", "20", "--validate-points", "200"});
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  expect_counts(again, 2, 0, 2, 0);
+  EXPECT_EQ(slurp(dir_ / "out/runs/square/theta_3.0/plan.json"), plan_before);
+  EXPECT_NE(slurp(dir_ / "out" / "summary.csv").find(",20,200,0\n"), std::string::npos);
+  // Without --validate the columns are absent.
+  const Outcome plain = surecover({"batch", (dir_ / "sweep.yaml").string(), "--out", (dir_ / "plain").string()});
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_EQ(slurp(dir_ / "plain" / "summary.csv").find("validation"), std::string::npos);
+}
+
 TEST_F(BatchCommand, BadConfigExitsTwoWithOneLine) {
   const fs::path config = dir_.write("sweep.yaml", "name: bad\nnmae: x\ntheta_max_deg: [1]\nenvironments:\n  - { name: a, map: a.yaml }\n");
   const fs::path out = dir_ / "out";

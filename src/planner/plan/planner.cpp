@@ -56,7 +56,7 @@ BoundaryPoint locate_on_boundary(const ConfigurationSpace& cs, const Vec2& x) {
 
 }  // namespace
 
-void validate(const PlannerOptions& o) {
+void validate_options(const PlannerOptions& o) {
   if (!(o.robot_radius > 0.0) || !std::isfinite(o.robot_radius))
     throw std::invalid_argument("robot radius must be a positive number of metres");
   if (!(o.theta_max > 0.0) || !(o.theta_max < std::numbers::pi / 2))
@@ -77,7 +77,7 @@ void validate(const PlannerOptions& o) {
 }
 
 PlanResult plan_coverage(const Environment& environment, const PlannerOptions& options) {
-  validate(options);
+  validate_options(options);
   const auto t_total = Clock::now();
   PlanResult result;
   result.free_area = environment.area();

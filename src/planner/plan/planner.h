@@ -27,7 +27,7 @@ struct PlannerOptions {
 };
 
 // Throws std::invalid_argument naming the offending option.
-void validate(const PlannerOptions& options);
+void validate_options(const PlannerOptions& options);
 
 struct PlanStep {
   double u = 0.0;   // commanded heading, radians CCW from +x

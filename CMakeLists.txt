@@ -6,6 +6,7 @@ project(surecover VERSION 0.1.0 LANGUAGES CXX)
 #   surecover_sim      independent disk simulator, no planner code
 #   surecover_io       readers/writers (yaml-cpp, nlohmann-json) around the planner
 #   surecover_batch    batch runner: configs, jobs, run folders, tables (OpenSSL for hashes)
+#   surecover_render   figures from saved results (render/: Cairo, OSMesa, FreeType, libpng)
 #   surecover          the command-line tool (CLI11)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -17,6 +18,7 @@ endif()
 
 option(SURECOVER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SURECOVER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SURECOVER_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
 
 find_package(Boost 1.74 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -28,14 +30,28 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED)
+find_package(PNG REQUIRED)                  # map import: PNG images of ROS maps
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NETPBM REQUIRED IMPORTED_TARGET netpbm)  # map import: PGM images of ROS maps
 
 include(cmake/SurecoverTargets.cmake)
 
 add_subdirectory(src)
+add_subdirectory(render)
 
 if(SURECOVER_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+
+if(SURECOVER_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+
+# Google Benchmark targets (bench/): built when the library is installed (ci/setup).
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
 endif()

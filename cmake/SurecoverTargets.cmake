@@ -4,10 +4,17 @@
 # compilers' fused-multiply-add choices, so outputs are byte-identical everywhere.
 function(surecover_common_options target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter
-                                           -Wno-maybe-uninitialized  # GCC 12 false positives in Eigen/Boost.Geometry
+                                           $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>  # GCC 12 false positives in Eigen/Boost.Geometry
                                            -ffp-contract=off)
   if(SURECOVER_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+  if(SURECOVER_FUZZ)
+    # Coverage feedback for libFuzzer in every library; undefined behaviour aborts, so the
+    # fuzzer reports it as a crash.
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                                             -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()

@@ -1,7 +1,9 @@
 // Purpose: the surecover command line: one subcommand per job.
 #include "cli/exit_codes.h"
 #include "cli/batch_command.h"
+#include "cli/import_command.h"
 #include "cli/plan_command.h"
+#include "cli/render_command.h"
 #include "cli/validate_command.h"
 
 #include <CLI/CLI.hpp>
@@ -18,8 +20,10 @@ int main(int argc, char** argv) {
   });
   int exit_code = surecover::cli::kExitOk;
   surecover::cli::add_plan_command(app, exit_code);
+  surecover::cli::add_import_command(app, exit_code);
   surecover::cli::add_batch_command(app, exit_code);
   surecover::cli::add_merge_command(app, exit_code);
+  surecover::cli::add_render_command(app, exit_code);
   surecover::cli::add_validate_command(app, exit_code);
   // CLI11 reports an unknown first word only as "A subcommand is required": name it.
   if (argc > 1 && argv[1][0] != '-') {

@@ -2,6 +2,7 @@
 #include "cli/plan_command.h"
 
 #include "cli/exit_codes.h"
+#include "cli/map_options.h"
 #include "io/input_error.h"
 #include "io/map_reader.h"
 #include "io/number_format.h"
@@ -31,6 +32,7 @@ struct PlanArgs {
   int points_per_circle = 64;
   int threads = 0;
   std::vector<std::string> layers;
+  io::GridMapSettings map_options;  // how a grid map becomes W
 };
 
 // "X,Y" -> point; throws io::InputError naming the option.
@@ -81,7 +83,14 @@ int run_plan(const PlanArgs& args) {
     for (const std::string& l : args.layers) layers.push_back(parse_layer(l));
     check_output_dir(args.out);
 
-    const io::MapFile map = io::read_map(args.map);
+    const io::MapFile map = io::read_map(args.map, checked_map_options(args.map_options, args.radius));
+    // A disk wider than the map's bounding box fits nowhere; said here because a radius
+    // like 1e300 overflows the geometry library before the planner can say it.
+    const Vec2 extent = map.environment.max_corner() - map.environment.min_corner();
+    if (2.0 * args.radius > std::min(extent.x(), extent.y()))
+      throw io::InputError(args.map + ": the map (" + io::format_double(extent.x()) + " x " +
+                           io::format_double(extent.y()) + " m) is narrower than the robot (--radius " +
+                           io::format_double(args.radius) + " m)");
     PlannerOptions options;
     options.robot_radius = args.radius;
     options.theta_max = args.theta_max_deg * std::numbers::pi / 180.0;
@@ -121,7 +130,7 @@ int run_plan(const PlanArgs& args) {
 void add_plan_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<PlanArgs>();
   CLI::App* cmd = app.add_subcommand("plan", "Plan guaranteed coverage of one map at one error bound");
-  cmd->add_option("map", args->map, "Map file (.yaml map format or .wkt)")->required();
+  cmd->add_option("map", args->map, "Map file: .yaml (our format or ROS map_server), .wkt, .geojson, .map (Moving AI, needs --cell-size)")->required();
   cmd->add_option("--theta-max", args->theta_max_deg, "Heading error bound, degrees (0 < theta < 90)")->required();
   cmd->add_option("--out", args->out, "Output directory (plan.json, ccr.wkt, ccr.geojson, envelope.wkt)")->required();
   cmd->add_option("--radius", args->radius, "Robot radius rho, metres")->capture_default_str();
@@ -131,6 +140,7 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--points-per-circle", args->points_per_circle, "Vertices of a full circle in stadium polygons")->capture_default_str();
   cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)");
   cmd->add_option("--layer", args->layers, "Segment layer LENGTH:MAX_OFFSET, repeatable (default: Table I)");
+  add_map_options(cmd, args->map_options);
   cmd->callback([args, &exit_code] { exit_code = run_plan(*args); });
 }
 

@@ -2,8 +2,13 @@
 #include "io/map_reader.h"
 
 #include "io/atomic_file.h"
+#include "io/geojson_map.h"
 #include "io/input_error.h"
+#include "io/movingai_map.h"
+#include "io/number_format.h"
+#include "io/ros_map.h"
 #include "io/wkt.h"
+#include "io/yaml_errors.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -12,20 +17,27 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 namespace surecover::io {
 namespace {
 
 const char* const kKeys = "name, units, outer, holes, start";
+// Coordinates farther than this from the origin (metres) are refused: 1e300 overflows the
+// geometry library's arithmetic (squares and rescaling), and no map is that large.
+constexpr double kMaxCoordinate = 1e9;
 
-// yaml-cpp marks are 0-based (-1: unknown); messages are 1-based (0: left out).
-int line_of(const YAML::Mark& mark) { return mark.line >= 0 ? mark.line + 1 : 0; }
-int column_of(const YAML::Mark& mark) { return mark.column >= 0 ? mark.column + 1 : 0; }
-
-[[noreturn]] void fail_at(const std::string& origin, const YAML::Node& node, const std::string& field,
-                          const std::string& message) {
-  const YAML::Mark mark = node.Mark();
-  throw InputError(located_message(origin, line_of(mark), column_of(mark), field, message));
+// Throws std::invalid_argument (the caller names the file) when a coordinate of `polygon`
+// exceeds kMaxCoordinate.
+void check_coordinates(const Polygon& polygon) {
+  const auto check = [](const Ring& ring) {
+    for (const Vec2& v : ring)
+      if (std::abs(v.x()) > kMaxCoordinate || std::abs(v.y()) > kMaxCoordinate)
+        throw std::invalid_argument("coordinate (" + format_double(v.x()) + ", " + format_double(v.y()) +
+                                    ") is too large (at most 1e9 m from the origin)");
+  };
+  check(polygon.outer);
+  for (const Ring& hole : polygon.holes) check(hole);
 }
 
 // Present and not an explicit null (`key:` or `key: ~`): optional keys given as null count
@@ -57,6 +69,8 @@ Vec2 read_point(const std::string& origin, const YAML::Node& node, const std::st
   const double x = read_number(origin, node[0], field) / divisor;
   const double y = read_number(origin, node[1], field) / divisor;
   if (!std::isfinite(x) || !std::isfinite(y)) fail_at(origin, node, field, "coordinate is out of range");
+  if (std::abs(x) > kMaxCoordinate || std::abs(y) > kMaxCoordinate)
+    fail_at(origin, node, field, "coordinate is too large (at most 1e9 m from the origin)");
   return {x, y};
 }
 
@@ -87,18 +101,16 @@ Ring read_ring(const std::string& origin, const YAML::Node& node, const std::str
 }  // namespace
 
 MapFile parse_yaml_map(const std::string& text, const std::string& origin) {
-  std::vector<YAML::Node> documents;
+  std::optional<YAML::Node> document;
   try {
-    documents = YAML::LoadAll(text);
+    document = load_one_document(text, origin);
   } catch (const YAML::Exception& e) {
     throw InputError(located_message(origin, line_of(e.mark), column_of(e.mark), "", e.msg));
   }
-  if (documents.empty())
+  if (!document)
     throw InputError(located_message(origin, 0, 0, "",
                                      std::string("file is empty (expected a YAML mapping with keys ") + kKeys + ")"));
-  if (documents.size() > 1)
-    fail_at(origin, documents[1], "", "expected one YAML document, found " + std::to_string(documents.size()));
-  const YAML::Node root = documents[0];
+  const YAML::Node root = *document;
   if (!root.IsMap()) {
     // A scalar or list document: its mark is where it starts (line 1 if unknown).
     const YAML::Mark mark = root.Mark();
@@ -110,7 +122,7 @@ MapFile parse_yaml_map(const std::string& text, const std::string& origin) {
     if (!kv.first.IsScalar()) fail_at(origin, kv.first, "", std::string("keys must be plain words (expected ") + kKeys + ")");
     const std::string key = kv.first.Scalar();
     if (key == "image")
-      fail_at(origin, kv.first, key, "ROS map_server files are not supported yet (expected our YAML map format)");
+      fail_at(origin, kv.first, key, "this is a ROS map_server file: read it with read_map, which loads its image");
     static const std::set<std::string> known = {"name", "units", "outer", "holes", "start"};
     if (!known.count(key)) fail_at(origin, kv.first, key, std::string("unknown key (expected ") + kKeys + ")");
     const auto [it, inserted] = seen.emplace(key, line_of(kv.first.Mark()));
@@ -149,29 +161,125 @@ MapFile parse_yaml_map(const std::string& text, const std::string& origin) {
   return map;
 }
 
-MapFile read_map(const std::filesystem::path& path) {
-  const std::string origin = path.string();
-  const std::string text = read_file(path);
+namespace {
+
+std::string lower_extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  const auto first = text.find_first_not_of(" \t\r\n");
-  const bool looks_wkt = first != std::string::npos &&
-                         (text.compare(first, 7, "POLYGON") == 0 || text.compare(first, 7, "polygon") == 0);
-  if (ext == ".wkt" || (ext != ".yaml" && ext != ".yml" && looks_wkt)) {
-    if (first == std::string::npos) throw InputError(located_message(origin, 0, 0, "", "file is empty (expected one WKT POLYGON)"));
-    MapFile map{path.stem().string(), Environment{}, std::nullopt};
-    try {
-      map.environment = Environment::from_polygon(polygon_from_wkt(text));
-    } catch (const WktError& e) {
-      throw InputError(located_message(origin, e.line(), e.column(), "", "malformed WKT: " + e.problem()));
-    } catch (const std::exception& e) {
-      throw InputError(located_message(origin, 0, 0, "", e.what()));
-    }
-    return map;
-  }
-  if (ext == ".yaml" || ext == ".yml") return parse_yaml_map(text, origin);
-  if (first == std::string::npos) throw InputError(located_message(origin, 0, 0, "", "file is empty"));
-  throw InputError(located_message(origin, 0, 0, "", "unknown map format (expected .yaml, .yml or .wkt)"));
+  return ext;
 }
+
+bool looks_like_wkt(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t\r\n");
+  return first != std::string::npos &&
+         (text.compare(first, 7, "POLYGON") == 0 || text.compare(first, 7, "polygon") == 0);
+}
+
+bool blank(const std::string& text) { return text.find_first_not_of(" \t\r\n") == std::string::npos; }
+
+// W from a raw polygon; coordinate and geometry errors name the file.
+Environment environment_of(const Polygon& raw, const std::string& origin) {
+  try {
+    check_coordinates(raw);
+    return Environment::from_polygon(raw);
+  } catch (const std::exception& e) {  // GeometryError, std::invalid_argument, or the geometry library's
+    throw InputError(located_message(origin, 0, 0, "", e.what()));
+  }
+}
+
+void import_grid_map(ImportedMap& imported, const OccupancyGrid& grid, const MapReadOptions& options,
+                     const std::string& origin) {
+  GridImport result;
+  try {
+    result = import_grid(grid, options.grid);
+  } catch (const GeometryError& e) {
+    throw InputError(located_message(origin, 0, 0, "", e.what()));
+  }
+  imported.map.environment = environment_of(result.polygon, origin);
+  imported.grid = result.report;
+}
+
+}  // namespace
+
+std::string format_name(MapFormat format) {
+  switch (format) {
+    case MapFormat::kYamlMap: return "YAML map";
+    case MapFormat::kWkt: return "WKT";
+    case MapFormat::kGeoJson: return "GeoJSON";
+    case MapFormat::kRosMap: return "ROS map_server";
+    case MapFormat::kMovingAi: return "Moving AI";
+  }
+  return "unknown";
+}
+
+ImportedMap import_map(const std::filesystem::path& path, const MapReadOptions& options) {
+  const std::string origin = path.string();
+  const std::string text = read_file(path);
+  const std::string ext = lower_extension(path);
+  ImportedMap imported;
+  imported.sources.push_back(path);
+  imported.map.name = path.stem().string();
+
+  MapFormat format = MapFormat::kYamlMap;
+  if (ext == ".wkt") format = MapFormat::kWkt;
+  else if (ext == ".yaml" || ext == ".yml") format = is_ros_map_yaml(text) ? MapFormat::kRosMap : MapFormat::kYamlMap;
+  else if (ext == ".map") format = MapFormat::kMovingAi;
+  else if (ext == ".geojson" || ext == ".json") format = MapFormat::kGeoJson;
+  else if (ext == ".pgm" || ext == ".png" || ext == ".ppm" || ext == ".pbm")
+    throw InputError(origin + ": an image alone has no scale or origin: read the ROS map_server YAML file that names it");
+  else if (blank(text)) throw InputError(located_message(origin, 0, 0, "", "file is empty"));
+  else if (looks_like_wkt(text)) format = MapFormat::kWkt;
+  else if (looks_like_movingai_map(text)) format = MapFormat::kMovingAi;
+  else if (looks_like_json(text)) format = MapFormat::kGeoJson;
+  else if (is_ros_map_yaml(text)) format = MapFormat::kRosMap;
+  else
+    throw InputError(located_message(origin, 0, 0, "",
+                                     "unknown map format (expected .yaml/.yml: our map format or a ROS map_server "
+                                     "file, .wkt, .geojson or .map: Moving AI)"));
+  imported.format = format;
+
+  switch (format) {
+    case MapFormat::kYamlMap:
+      imported.map = parse_yaml_map(text, origin);
+      break;
+    case MapFormat::kWkt: {
+      if (blank(text)) throw InputError(located_message(origin, 0, 0, "", "file is empty (expected one WKT POLYGON)"));
+      Polygon raw;
+      try {
+        raw = polygon_from_wkt(text);
+      } catch (const WktError& e) {
+        throw InputError(located_message(origin, e.line(), e.column(), "", "malformed WKT: " + e.problem()));
+      }
+      imported.map.environment = environment_of(raw, origin);
+      break;
+    }
+    case MapFormat::kGeoJson: {
+      if (blank(text)) throw InputError(located_message(origin, 0, 0, "", "file is empty (expected a GeoJSON Polygon)"));
+      const GeoJsonMap g = parse_geojson_map(text, origin);
+      if (!g.name.empty()) imported.map.name = g.name;
+      imported.map.environment = environment_of(g.polygon, origin);
+      break;
+    }
+    case MapFormat::kRosMap: {
+      const RosMapMetadata metadata = parse_ros_map_yaml(text, path);
+      imported.sources.push_back(metadata.image);
+      import_grid_map(imported, read_ros_map(metadata), options, origin);
+      break;
+    }
+    case MapFormat::kMovingAi: {
+      if (!options.cell_size)
+        throw InputError(origin + ": a Moving AI map has no scale: a cell size in metres is required (--cell-size M)");
+      import_grid_map(imported, parse_movingai_map(text, origin, *options.cell_size), options, origin);
+      break;
+    }
+  }
+  return imported;
+}
+
+MapFile read_map(const std::filesystem::path& path, const MapReadOptions& options) {
+  return import_map(path, options).map;
+}
+
+MapFile read_map(const std::filesystem::path& path) { return read_map(path, MapReadOptions{}); }
 
 }  // namespace surecover::io

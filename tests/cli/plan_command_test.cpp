@@ -251,8 +251,10 @@ TEST_F(PlanCommandBadInput, EveryInvalidMap) {
 }
 
 TEST_F(PlanCommandBadInput, MapWithEmptyConfigurationSpace) {
+  // 0.5 m wide, robot diameter 0.6 m: C is empty, and the message says why.
   const std::string map = repo_path("maps/small/too_narrow.yaml");
-  expect_rejected({map, "--theta-max", "1"}, {"surecover plan: error: " + map + ": ", "empty"});
+  expect_rejected({map, "--theta-max", "1"},
+                  {"surecover plan: error: " + map + ": ", "narrower than the robot", "--radius 0.3 m"});
 }
 
 TEST_F(PlanCommandBadInput, ThetaMaxOutOfRange) {

@@ -2,3 +2,8 @@
 surecover_test(io_test
   SOURCES map_reader_test.cpp wkt_test.cpp plan_writer_test.cpp atomic_file_test.cpp
   DEPS surecover_io)
+# Map import: grid to polygon, ROS map_server, Moving AI, GeoJSON; the real maps of
+# ../shared/real-maps are planned and checked by the simulator.
+surecover_test(io_import_test
+  SOURCES occupancy_grid_test.cpp ros_map_test.cpp movingai_map_test.cpp geojson_map_test.cpp
+  DEPS surecover_io surecover_sim PNG::PNG)

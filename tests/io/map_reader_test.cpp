@@ -302,7 +302,6 @@ INSTANTIATE_TEST_SUITE_P(
         BadYaml{"bad_indentation", "name: s\nouter:\n  - [0, 0]\n - [4, 0]\n", 4, 0, "", ""},
         BadYaml{"tab_indentation", "name: s\nouter:\n\t- [0, 0]\n", 3, 0, "", ""},
         BadYaml{"unknown_key", "name: s\ncolour: red\nouter: [[0, 0], [4, 0], [4, 4]]\n", 2, 1, "colour", "unknown key"},
-        BadYaml{"ros_map_server", "image: map.pgm\nresolution: 0.05\n", 1, 1, "image", "not supported"},
         BadYaml{"duplicate_key", "name: s\nouter: [[0, 0], [4, 0], [4, 4]]\nname: t\n", 3, 1, "name", "duplicate key (first given on line 1)"},
         BadYaml{"list_as_key", "name: s\n? [a, b]\n: 1\nouter: [[0, 0], [4, 0], [4, 4]]\n", 2, 3, "", "keys"},
         BadYaml{"missing_name", "# comment\n\nouter: [[0, 0], [4, 0], [4, 4]]\n", 3, 1, "name", "required key is missing"},

@@ -1,0 +1,16 @@
+# Purpose: Google Benchmark targets (built when libbenchmark-dev is installed; not run by CTest).
+
+# render_bench: 4000 x 4000 heat map of the largest map per backend (render/README.md).
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE surecover_render benchmark::benchmark)
+target_compile_definitions(render_bench PRIVATE
+  SURECOVER_BINARY="$<TARGET_FILE:surecover>"
+  SURECOVER_BENCH_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/render_bench.yaml"
+  SURECOVER_BENCH_RESULTS="${PROJECT_BINARY_DIR}/bench-results/render")
+add_dependencies(render_bench surecover)
+surecover_common_options(render_bench)
+
+# import_bench: a 1000 x 1000 occupancy grid to W (src/io/grid_import.h), target < 1 s.
+add_executable(import_bench import_bench.cpp)
+target_link_libraries(import_bench PRIVATE surecover_io benchmark::benchmark)
+surecover_common_options(import_bench)

@@ -1,0 +1,131 @@
+// Purpose: the Moving AI grid map parser.
+#include "io/movingai_map.h"
+
+#include "io/input_error.h"
+
+#include <charconv>
+#include <cmath>
+#include <string_view>
+#include <vector>
+
+namespace surecover::io {
+namespace {
+
+constexpr int kMaxSide = 30000;  // cells
+
+struct Line {
+  std::string_view text;  // without the line end
+  int number = 0;         // 1-based
+};
+
+std::vector<Line> split_lines(const std::string& text) {
+  std::vector<Line> lines;
+  std::size_t begin = 0;
+  int number = 1;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    std::string_view line(text.data() + begin, end - begin);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    lines.push_back({line, number++});
+    begin = end + 1;
+  }
+  return lines;
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+[[noreturn]] void fail(const std::string& origin, int line, int column, const std::string& message) {
+  throw InputError(located_message(origin, line, column, "", message));
+}
+
+// "KEY VALUE" -> VALUE; throws naming what was expected.
+std::string_view value_of(const std::string& origin, const Line& line, std::string_view key) {
+  const std::string_view t = trim(line.text);
+  if (t.substr(0, key.size()) != key || t.size() == key.size() || (t[key.size()] != ' ' && t[key.size()] != '\t'))
+    fail(origin, line.number, 0, "bad Moving AI header: expected '" + std::string(key) + " ...', got '" + std::string(t) + "'");
+  return trim(t.substr(key.size()));
+}
+
+int side_of(const std::string& origin, const Line& line, std::string_view key) {
+  const std::string_view v = value_of(origin, line, key);
+  int n = 0;
+  const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+  if (ec != std::errc() || end != v.data() + v.size() || n <= 0 || n > kMaxSide)
+    fail(origin, line.number, 0, "bad Moving AI header: " + std::string(key) + " must be a whole number from 1 to " +
+                                     std::to_string(kMaxSide) + ", got '" + std::string(v) + "'");
+  return n;
+}
+
+}  // namespace
+
+bool looks_like_movingai_map(const std::string& text) {
+  for (const Line& line : split_lines(text)) {
+    const std::string_view t = trim(line.text);
+    if (t.empty()) continue;
+    return t.substr(0, 5) == "type " || t.substr(0, 5) == "type\t";
+  }
+  return false;
+}
+
+OccupancyGrid parse_movingai_map(const std::string& text, const std::string& origin, double cell_size) {
+  if (!(cell_size > 0.0) || !std::isfinite(cell_size))
+    fail(origin, 0, 0, "the cell size of a Moving AI map must be a positive number of metres");
+  const std::vector<Line> lines = split_lines(text);
+  if (lines.size() < 4) {
+    fail(origin, static_cast<int>(lines.size()) + (lines.empty() ? 1 : 0), 0,
+         "bad Moving AI header: expected the lines 'type', 'height', 'width' and 'map', the file ends first");
+  }
+  value_of(origin, lines[0], "type");
+  int height = 0, width = 0;
+  if (trim(lines[1].text).substr(0, 5) == "width") {
+    width = side_of(origin, lines[1], "width");
+    height = side_of(origin, lines[2], "height");
+  } else {
+    height = side_of(origin, lines[1], "height");
+    width = side_of(origin, lines[2], "width");
+  }
+  if (trim(lines[3].text) != "map")
+    fail(origin, lines[3].number, 0, "bad Moving AI header: expected 'map', got '" + std::string(trim(lines[3].text)) + "'");
+  std::size_t last = lines.size();  // drop trailing blank lines
+  while (last > 4 && trim(lines[last - 1].text).empty()) --last;
+  const std::size_t rows = last - 4;
+  if (rows != static_cast<std::size_t>(height)) {
+    const int where = rows < static_cast<std::size_t>(height) ? (last > 4 ? lines[last - 1].number : lines[3].number)
+                                                             : lines[4 + height].number;
+    fail(origin, where, 0, "wrong dimensions: the header says height " + std::to_string(height) + ", the file has " +
+                               std::to_string(rows) + " rows");
+  }
+  OccupancyGrid grid;
+  grid.width = width;
+  grid.height = height;
+  grid.cell_size = cell_size;
+  grid.free.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
+  for (int r = 0; r < height; ++r) {
+    const Line& line = lines[4 + static_cast<std::size_t>(r)];
+    if (line.text.size() != static_cast<std::size_t>(width))
+      fail(origin, line.number, 0, "wrong dimensions: row " + std::to_string(r + 1) + " has " +
+                                       std::to_string(line.text.size()) + " characters, the header says width " +
+                                       std::to_string(width));
+    const std::size_t base = static_cast<std::size_t>(height - 1 - r) * width;  // first row is the top
+    for (int c = 0; c < width; ++c) {
+      const char ch = line.text[static_cast<std::size_t>(c)];
+      switch (ch) {
+        case '.': case 'G': grid.free[base + c] = 1; break;
+        case '@': case 'O': case 'T': case 'S': case 'W': break;
+        default: {
+          const auto u = static_cast<unsigned char>(ch);
+          const std::string shown = u >= 0x20 && u < 0x7f ? std::string("'") + ch + "'" : "byte " + std::to_string(u);
+          fail(origin, line.number, c + 1, "unexpected character " + shown + " (free: . G; obstacles: @ O T S W)");
+        }
+      }
+    }
+  }
+  return grid;
+}
+
+}  // namespace surecover::io

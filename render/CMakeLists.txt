@@ -1,0 +1,29 @@
+# Purpose: surecover_render, the figures: a narrow drawing interface (canvas.h) with a Cairo
+# backend (PNG, SVG, PDF) and an OSMesa backend (PNG raster, no display or GPU), and the
+# figure composers written once against it. Reads results through surecover_io; the
+# planner library knows nothing of it.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft cairo-png cairo-svg cairo-pdf)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Freetype REQUIRED)
+find_package(PNG REQUIRED)
+
+# The figure font, from the Debian package fonts-dejavu-core (ci/setup): the same file on
+# every machine, so figures are too.
+set(SURECOVER_FONT_FILE "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH "TrueType font of the figures")
+if(NOT EXISTS "${SURECOVER_FONT_FILE}")
+  message(FATAL_ERROR "figure font ${SURECOVER_FONT_FILE} not found: install fonts-dejavu-core (ci/setup)")
+endif()
+
+surecover_library(surecover_render
+  SOURCES
+    palette.cpp font.cpp marker.cpp dash.cpp stroke_geometry.cpp png_writer.cpp
+    cairo_canvas.cpp cell_fill.cpp osmesa_canvas.cpp
+    figure.cpp figure_writer.cpp map_transform.cpp nice_numbers.cpp legend.cpp scale_bar.cpp
+    result_set.cpp heat_map.cpp coverage_chart.cpp render_result_dir.cpp
+  PUBLIC_DEPS surecover_io
+  # OSMesa first and alone: it carries the GL entry points; a libGL before it would take
+  # every GL call and do nothing with it.
+  PRIVATE_DEPS PkgConfig::OSMESA PkgConfig::CAIRO Freetype::Freetype PNG::PNG)
+target_include_directories(surecover_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(surecover_render PRIVATE SURECOVER_FONT_FILE="${SURECOVER_FONT_FILE}")

@@ -16,9 +16,9 @@ namespace {
 
 std::atomic<unsigned> temporary_counter{0};
 
-}  // namespace
-
-void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
+// Writes `content` to a new temporary beside `path` and flushes it; returns the temporary's
+// path. Throws InputError naming `path` (the temporary is removed).
+std::filesystem::path stage(const std::filesystem::path& path, std::string_view content) {
   // Unique per process and call (two threads writing the same file never share a
   // temporary); O_EXCL never follows or truncates something that is already there.
   std::string tmp_name = ".";  // appended piecewise: GCC 12 warns falsely on "." + string
@@ -54,13 +54,47 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   const int closing = fd;
   fd = -1;
   if (::close(closing) != 0) fail("close");
-  if (::rename(tmp.c_str(), path.c_str()) != 0) fail("rename into place");
-  // Make the rename itself durable (best effort: some file systems refuse to sync a directory).
+  return tmp;
+}
+
+// Renames the staged temporary `tmp` over `path` (removing it on failure) and makes the
+// rename durable.
+void commit(const std::filesystem::path& tmp, const std::filesystem::path& path) {
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw InputError(path.string() + ": cannot rename into place: " + reason);
+  }
+  // Best effort: some file systems refuse to sync a directory.
   const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
   const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dfd >= 0) {
     ::fsync(dfd);
     ::close(dfd);
+  }
+}
+
+}  // namespace
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
+  commit(stage(path, content), path);
+}
+
+void write_files_atomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files) {
+  std::vector<std::filesystem::path> staged;
+  try {
+    for (const auto& [path, content] : files) staged.push_back(stage(path, content));
+  } catch (...) {
+    for (const auto& tmp : staged) ::unlink(tmp.c_str());
+    throw;
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    try {
+      commit(staged[i], files[i].first);
+    } catch (...) {
+      for (std::size_t k = i + 1; k < staged.size(); ++k) ::unlink(staged[k].c_str());
+      throw;
+    }
   }
 }
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 #include <utility>
+#include <vector>
 
 namespace surecover::io {
 namespace {
@@ -132,12 +133,27 @@ void write_plan_outputs(const std::filesystem::path& dir, const std::string& map
       {"envelope.wkt", to_wkt(result.envelope) + "\n"},
   };
   if (dir.empty()) throw InputError("output directory: the path is empty");
+  // The folders this call creates, deepest first: removed again (when still empty) if the
+  // files cannot be written, so a failure leaves no trace.
+  std::vector<std::filesystem::path> created;
   std::error_code ec;
+  for (std::filesystem::path p = dir; !p.empty() && !std::filesystem::exists(p, ec); p = p.parent_path()) {
+    created.push_back(p);
+    if (!p.has_relative_path() || p.parent_path() == p) break;
+  }
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir.string() + ": cannot create output directory: " + ec.message());
   if (!std::filesystem::is_directory(dir, ec))
     throw InputError(dir.string() + ": cannot create output directory: not a directory");
-  for (const auto& [name, content] : files) write_file_atomically(dir / name, content);
+  // All four or none: an earlier plan in `dir` stays whole when a write fails.
+  std::vector<std::pair<std::filesystem::path, std::string>> contents;
+  for (const auto& [name, content] : files) contents.emplace_back(dir / name, content);
+  try {
+    write_files_atomically(contents);
+  } catch (...) {
+    for (const std::filesystem::path& p : created) std::filesystem::remove(p, ec);  // only if empty
+    throw;
+  }
 }
 
 }  // namespace surecover::io

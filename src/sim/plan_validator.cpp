@@ -294,9 +294,10 @@ void check_coverage(const std::vector<Point>& path, const std::vector<Point>& po
   std::vector<double> nearest(points.size(), kInfinity);  // squared distances first
   for (std::size_t i = 0; i < segments; ++i) {
     const auto [a, b] = segment(i);
-    grid.visit_near_segment(a, b, reach, [&](int index) {
+    // Copies: clang 14 cannot capture structured bindings in a lambda (a C++20 addition).
+    grid.visit_near_segment(a, b, reach, [&, from = a, to = b](int index) {
       double& best = nearest[static_cast<std::size_t>(index)];
-      best = std::min(best, squared_distance_to_segment(points[static_cast<std::size_t>(index)], a, b));
+      best = std::min(best, squared_distance_to_segment(points[static_cast<std::size_t>(index)], from, to));
     });
   }
   for (std::size_t k = 0; k < points.size(); ++k) {

@@ -50,9 +50,16 @@ std::vector<fs::path> find_runs(const fs::path& dir) {
 
 sim::ClaimedPlan load_claimed_plan(const fs::path& run_dir) {
   const fs::path plan_file = run_dir / "plan.json";
+  const fs::path ccr_file = run_dir / "ccr.wkt";
+  const std::string plan_text = io::read_file(plan_file);
+  return parse_claimed_plan(plan_text, io::read_file(ccr_file), plan_file.string(), ccr_file.string());
+}
+
+sim::ClaimedPlan parse_claimed_plan(const std::string& plan_json, const std::string& ccr_wkt,
+                                    const std::string& plan_origin, const std::string& ccr_origin) {
   sim::ClaimedPlan plan;
   try {
-    const nlohmann::json j = nlohmann::json::parse(io::read_file(plan_file));
+    const nlohmann::json j = nlohmann::json::parse(plan_json);
     if (j.value("format", "") != "surecover-plan/1") throw std::runtime_error("format is not surecover-plan/1");
     const Polygon w = io::polygon_from_wkt(j.at("environment_wkt").get<std::string>());
     plan.world.rings.push_back(to_sim(w.outer));
@@ -63,23 +70,18 @@ sim::ClaimedPlan load_claimed_plan(const fs::path& run_dir) {
     for (const auto& s : j.at("steps"))
       plan.steps.push_back({s.at("u_deg").get<double>() * std::numbers::pi / 180.0, segment(s.at("from")),
                             segment(s.at("to"))});
-  } catch (const io::InputError&) {
-    throw;
   } catch (const std::exception& e) {
-    throw io::InputError(plan_file.string() + ": not a readable plan: " + io::one_line(e.what()));
+    throw io::InputError(plan_origin + ": not a readable plan: " + io::one_line(e.what()));
   }
-  const fs::path ccr_file = run_dir / "ccr.wkt";
   try {
-    for (const Polygon& p : io::multipolygon_from_wkt(io::read_file(ccr_file))) {
+    for (const Polygon& p : io::multipolygon_from_wkt(ccr_wkt)) {
       sim::RegionPolygon r;
       r.outer = to_sim(p.outer);
       for (const Ring& h : p.holes) r.holes.push_back(to_sim(h));
       plan.region.push_back(std::move(r));
     }
-  } catch (const io::InputError&) {
-    throw;
   } catch (const std::exception& e) {
-    throw io::InputError(ccr_file.string() + ": " + io::one_line(e.what()));
+    throw io::InputError(ccr_origin + ": " + io::one_line(e.what()));
   }
   return plan;
 }

@@ -19,6 +19,11 @@ std::vector<std::filesystem::path> find_runs(const std::filesystem::path& dir);
 // from ccr.wkt. Throws io::InputError naming the file for unreadable or malformed files.
 sim::ClaimedPlan load_claimed_plan(const std::filesystem::path& run_dir);
 
+// The same from the two files' text; `plan_origin` and `ccr_origin` name them in messages.
+// Throws io::InputError for malformed text (the fuzz target's entry point).
+sim::ClaimedPlan parse_claimed_plan(const std::string& plan_json, const std::string& ccr_wkt,
+                                    const std::string& plan_origin, const std::string& ccr_origin);
+
 struct RunValidation {
   std::filesystem::path dir;
   std::string map_name;

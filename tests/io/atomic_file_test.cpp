@@ -1,5 +1,6 @@
 // Purpose: atomic_file: whole-file replacement, failures that name the path and leave no
-// temporary behind, concurrent writers never mix their contents.
+// temporary behind, sets of files replaced whole or not at all, concurrent writers never
+// mix their contents.
 #include "io/atomic_file.h"
 #include "io/input_error.h"
 #include "io/temp_dir.h"
@@ -104,6 +105,25 @@ TEST(AtomicFile, FailedRenameRemovesTheTemporary) {
   EXPECT_EQ(message.rfind((dir / "target").string() + ": cannot rename into place: ", 0), 0u) << message;
   EXPECT_EQ(dir.entries(), std::set<std::string>{"target"});
   EXPECT_TRUE(fs::is_directory(dir / "target"));
+}
+
+// write_files_atomically: when one file of the set cannot be written, none is replaced and no
+// temporary is left (an earlier plan stays whole when the disk fills).
+TEST(AtomicFile, SetOfFilesIsReplacedWholeOrNotAtAll) {
+  TempDir dir;
+  dir.write("a.txt", "old a");
+  dir.write("b.txt", "old b");
+  const std::string message = error_of([&] {
+    io::write_files_atomically({{dir / "a.txt", "new a"}, {dir / "b.txt", "new b"}, {dir / "missing" / "c.txt", "c"}});
+  });
+  EXPECT_EQ(message.rfind((dir / "missing" / "c.txt").string() + ": cannot write: ", 0), 0u) << message;
+  EXPECT_EQ(dir.entries(), (std::set<std::string>{"a.txt", "b.txt"}));
+  EXPECT_EQ(testing::slurp(dir / "a.txt"), "old a");
+  EXPECT_EQ(testing::slurp(dir / "b.txt"), "old b");
+  io::write_files_atomically({{dir / "a.txt", "new a"}, {dir / "b.txt", "new b"}});
+  EXPECT_EQ(testing::slurp(dir / "a.txt"), "new a");
+  EXPECT_EQ(testing::slurp(dir / "b.txt"), "new b");
+  EXPECT_EQ(dir.entries(), (std::set<std::string>{"a.txt", "b.txt"}));
 }
 
 TEST(AtomicFile, ConcurrentWritersNeverMixContents) {

@@ -1,0 +1,3 @@
+name: environments_empty
+theta_max_deg: [1.0]
+environments: []

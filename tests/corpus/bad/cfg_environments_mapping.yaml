@@ -1,0 +1,3 @@
+name: environments_mapping
+theta_max_deg: [1.0]
+environments: { name: square, map: ../../../maps/small/square.yaml }

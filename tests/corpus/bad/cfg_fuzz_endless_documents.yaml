@@ -1,0 +1,2 @@
+,name: r
+robot: 1.0]N4YAM#L9Ex/square.yaml }

@@ -1,0 +1,2 @@
+name: no_environments
+theta_max_deg: [1.0]

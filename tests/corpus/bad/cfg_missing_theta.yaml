@@ -1,0 +1,3 @@
+name: no_theta
+environments:
+  - { name: square, map: ../../../maps/small/square.yaml }

@@ -1,0 +1,2 @@
+- ../../../maps/small/square.yaml
+- ../../../maps/small/l_shape.yaml

@@ -1,0 +1,5 @@
+name: output_not_mapping
+theta_max_deg: [1.0]
+environments:
+  - { name: square, map: ../../../maps/small/square.yaml }
+output: ../out

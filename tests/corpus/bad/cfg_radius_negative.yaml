@@ -1,0 +1,4 @@
+name: radius_negative
+theta_max_deg: [1.0]
+environments:
+  - { name: square, map: ../../../maps/small/square.yaml, radius: -0.3 }

@@ -1,0 +1,7 @@
+name: bad_indentation
+units: m
+outer:
+  - [0, 0]
+  - [4, 0]
+ - [4, 4]
+  - [0, 4]

@@ -1,0 +1,4 @@
+name: no_outer
+units: m
+holes:
+  - [[1, 1], [1, 2], [2, 2], [2, 1]]

@@ -1,0 +1,1 @@
+# a map file whose author forgot everything but this comment

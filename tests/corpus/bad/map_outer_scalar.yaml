@@ -1,0 +1,2 @@
+name: outer_scalar
+outer: 5

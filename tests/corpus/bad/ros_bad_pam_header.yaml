@@ -1,0 +1,6 @@
+image: ros_bad_pam_header.pam
+resolution: 0.1
+origin: [0.0, 0.0, 0.0]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196

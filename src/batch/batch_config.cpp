@@ -5,6 +5,7 @@
 #include "batch/job_record.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
+#include "io/yaml_errors.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -12,6 +13,7 @@
 #include <charconv>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace surecover::batch {
@@ -142,6 +144,51 @@ class Reader {
     return v;
   }
 
+  // `false`, `true`, or { formats, backend, width, dpi, runs, envelope, path }.
+  FigureSettings figures(const YAML::Node& n, const std::string& key) const {
+    FigureSettings f;
+    if (n.IsScalar()) {
+      f.enabled = boolean(n, key);
+      return f;
+    }
+    if (!n.IsMap()) fail(n, key, "expected false, true or a mapping like { formats: [png, svg], width: 1600 }");
+    only_keys(n, {"formats", "backend", "width", "dpi", "runs", "envelope", "path"}, key);
+    if (const YAML::Node formats = n["formats"]; given(formats)) {
+      if (!formats.IsSequence() || formats.size() == 0) fail(formats, key + ".formats", "expected a non-empty list of png, svg, pdf");
+      f.formats.clear();
+      for (std::size_t i = 0; i < formats.size(); ++i) {
+        const std::string k = key + ".formats[" + std::to_string(i) + "]";
+        const std::string format = string(formats[i], k);
+        if (format != "png" && format != "svg" && format != "pdf") fail(formats[i], k, "expected png, svg or pdf, got '" + format + "'");
+        if (std::find(f.formats.begin(), f.formats.end(), format) != f.formats.end()) fail(formats[i], k, "lists " + format + " twice");
+        f.formats.push_back(format);
+      }
+    }
+    if (const YAML::Node b = n["backend"]; given(b)) {
+      f.backend = string(b, key + ".backend");
+      if (f.backend != "cairo" && f.backend != "osmesa") fail(b, key + ".backend", "expected cairo or osmesa, got '" + f.backend + "'");
+    }
+    if (const YAML::Node w = n["width"]; given(w)) {
+      const double width = number(w, key + ".width");
+      if (width != std::floor(width) || width < 200 || width > 16384) fail(w, key + ".width", "must be a whole number of pixels, 200 .. 16384");
+      f.width_px = static_cast<int>(width);
+    }
+    if (const YAML::Node d = n["dpi"]; given(d)) {
+      f.dpi = positive(d, key + ".dpi");
+      if (f.dpi > 10000) fail(d, key + ".dpi", "must be at most 10000");
+    }
+    if (given(n["runs"])) f.run_figures = boolean(n["runs"], key + ".runs");
+    if (given(n["envelope"])) f.envelope = boolean(n["envelope"], key + ".envelope");
+    if (given(n["path"])) f.path = boolean(n["path"], key + ".path");
+    return f;
+  }
+
+  bool boolean(const YAML::Node& n, const std::string& key) const {
+    bool v = false;
+    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) fail(n, key, "expected true or false");
+    return v;
+  }
+
   static std::string qualified(const std::string& where, const std::string& key) {
     return where.empty() ? key : where + "." + key;
   }
@@ -156,18 +203,17 @@ BatchConfig parse_batch_config(const std::string& text, const std::filesystem::p
   const std::string origin = file.string();
   const Reader r(origin);
   constexpr const char* kKeys = "name, robot, theta_max_deg, layers, environments, output";
-  std::vector<YAML::Node> documents;
+  std::optional<YAML::Node> document;
   try {
-    documents = YAML::LoadAll(text);
+    document = io::load_one_document(text, origin);  // not YAML::LoadAll: see io/yaml_errors.h
   } catch (const YAML::Exception& e) {
     throw InputError(io::located_message(origin, e.mark.line >= 0 ? e.mark.line + 1 : 1,
                                          e.mark.column >= 0 ? e.mark.column + 1 : 1, "", e.msg));
   }
-  if (documents.size() > 1) r.fail(documents[1], "", "expected one YAML document, found " + std::to_string(documents.size()));
   // No document, or one that is only comments or `~`.
-  if (documents.empty() || documents[0].IsNull())
+  if (!document || document->IsNull())
     throw InputError(io::located_message(origin, 1, 1, "", std::string("file is empty (expected a mapping with keys ") + kKeys + ")"));
-  const YAML::Node root = documents[0];
+  const YAML::Node root = *document;
   if (!root.IsMap()) {
     const YAML::Mark m = root.Mark();
     throw InputError(io::located_message(origin, std::max(m.line + 1, 1), std::max(m.column + 1, 1), "",
@@ -201,7 +247,8 @@ BatchConfig parse_batch_config(const std::string& text, const std::filesystem::p
     const YAML::Node e = envs[i];
     const std::string where = "environments[" + std::to_string(i) + "]";
     if (!e.IsMap()) r.fail(e, where, "expected a mapping like { name: maze, map: ../maps/maze.yaml }");
-    r.only_keys(e, {"name", "map", "start", "radius", "layers", "theta_max_deg"}, where);
+    r.only_keys(e, {"name", "map", "start", "radius", "layers", "theta_max_deg", "cell_size", "simplify", "component"},
+                where);
     EnvironmentSpec spec;
     spec.name = r.string(r.require(e, "name", where), where + ".name");
     // It names a folder: no separators, no hidden or special names, no control characters.
@@ -221,16 +268,27 @@ BatchConfig parse_batch_config(const std::string& text, const std::filesystem::p
     spec.layers = Reader::given(e["layers"]) ? r.layers(e["layers"], where + ".layers") : layers;
     spec.theta_max_deg =
         Reader::given(e["theta_max_deg"]) ? r.thetas(e["theta_max_deg"], where + ".theta_max_deg") : thetas;
+    if (Reader::given(e["cell_size"])) spec.grid.cell_size = r.number(e["cell_size"], where + ".cell_size");
+    if (Reader::given(e["simplify"])) spec.grid.simplify = r.number(e["simplify"], where + ".simplify");
+    if (Reader::given(e["component"])) spec.grid.component = r.string(e["component"], where + ".component");
+    if (const io::GridMapOptionsOrError checked = io::map_read_options(spec.grid, spec.radius); checked.error) {
+      const char* key = checked.error->setting == io::GridSetting::kCellSize  ? "cell_size"
+                        : checked.error->setting == io::GridSetting::kSimplify ? "simplify"
+                                                                               : "component";
+      const YAML::Node n = e[key];
+      r.fail(Reader::given(n) ? n : e, where + "." + key, checked.error->message);
+    }
     config.environments.push_back(std::move(spec));
   }
   if (const YAML::Node out = root["output"]; Reader::given(out)) {
     if (!out.IsMap()) r.fail(out, "output", "expected a mapping like { dir: ../out/paper }");
-    r.only_keys(out, {"dir"}, "output");
+    r.only_keys(out, {"dir", "figures"}, "output");
     if (Reader::given(out["dir"])) {
       const std::string dir = r.string(out["dir"], "output.dir");
       if (dir.empty()) r.fail(out["dir"], "output.dir", "must not be empty");
       config.output_dir = resolve(dir);
     }
+    if (const YAML::Node f = out["figures"]; Reader::given(f)) config.figures = r.figures(f, "output.figures");
   }
   return config;
 }

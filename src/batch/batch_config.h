@@ -2,6 +2,7 @@
 // which error bounds, which robot and graph parameters, where results go.
 #pragma once
 
+#include "io/grid_map_settings.h"
 #include "planner/graph/layers.h"
 #include "planner/geometry/vec2.h"
 
@@ -20,6 +21,20 @@ struct EnvironmentSpec {
   double radius = 0.3;               // robot radius rho, metres
   std::vector<Layer> layers;         // segment layers
   std::vector<double> theta_max_deg; // error bounds, degrees, ascending, unique
+  io::GridMapSettings grid;          // how a ROS or Moving AI map becomes W (checked)
+};
+
+// The figures the batch draws after planning (output.figures; render/README.md). Names are
+// checked here; the command turns them into render options.
+struct FigureSettings {
+  bool enabled = true;
+  std::vector<std::string> formats{"png", "svg"};  // of png, svg, pdf; no duplicates
+  std::string backend = "cairo";                    // of the PNGs: cairo or osmesa
+  int width_px = 1600;                              // 200 .. 16384
+  double dpi = 200.0;                               // sets the page size of SVG and PDF
+  bool run_figures = true;                          // one picture per run, not only per environment
+  bool envelope = false;                            // outline of the overlay run's Theorem-2 envelope
+  bool path = false;                                // the overlay run's nominal path
 };
 
 struct BatchConfig {
@@ -28,6 +43,7 @@ struct BatchConfig {
   std::string sha256;                // of the text read (the manifest's config hash)
   std::vector<EnvironmentSpec> environments;
   std::optional<std::filesystem::path> output_dir;  // resolved against the config's folder
+  FigureSettings figures;
 };
 
 // Reads and checks a config. Paths inside are relative to the config file's folder.

@@ -59,14 +59,24 @@ double peak_rss_mb() {
 struct LoadedMap {
   std::optional<io::MapFile> map;
   std::string error;
-  std::string sha256;
+  std::string sha256;  // of the map file's bytes
+  // Every further file the map was read from (a ROS map's image), with its SHA-256.
+  std::vector<std::pair<std::string, std::string>> other_sources;
 };
 
 LoadedMap load_map(const EnvironmentSpec& spec) {
   LoadedMap loaded;
   try {
     loaded.sha256 = sha256_hex(io::read_file(spec.map));
-    loaded.map = io::read_map(spec.map);
+    // Checked when the config was read.
+    const io::MapReadOptions options = *io::map_read_options(spec.grid, spec.radius).options;
+    io::ImportedMap imported = io::import_map(spec.map, options);
+    for (const fs::path& source : imported.sources) {
+      std::error_code ec;
+      if (fs::equivalent(source, spec.map, ec)) continue;
+      loaded.other_sources.emplace_back(source.filename().string(), sha256_hex(io::read_file(source)));
+    }
+    loaded.map = std::move(imported.map);
   } catch (const std::exception& e) {
     loaded.error = e.what();
   }
@@ -96,7 +106,13 @@ std::string input_hash(const EnvironmentSpec& spec, const LoadedMap& map, double
   };
   line("version", tool_version());
   line("map", map.sha256);
+  for (const auto& [file, sha] : map.other_sources) line("source", file + " " + sha);
   line("map_name", map.map ? map.map->name : std::string());
+  // Grid import settings change W; they are hashed only when given, so that hashes of
+  // polygon maps stay as they were.
+  if (spec.grid.cell_size) line("cell_size", io::format_double(*spec.grid.cell_size));
+  if (spec.grid.simplify) line("simplify", io::format_double(*spec.grid.simplify));
+  if (spec.grid.component != "largest") line("component", spec.grid.component);
   line("radius", io::format_double(o.robot_radius));
   line("theta_deg", io::format_double(theta_deg));
   line("min_gain", io::format_double(o.min_gain));
@@ -262,8 +278,21 @@ json environment_json(const EnvironmentSpec& spec, const LoadedMap& map) {
   json env = {{"name", spec.name}, {"map", spec.map.string()}, {"map_sha256", map.sha256},
               {"radius", spec.radius}, {"layers", layers}, {"theta_max_deg", spec.theta_max_deg}};
   if (spec.start) env["start"] = json::array({spec.start->x(), spec.start->y()});
+  if (!map.other_sources.empty()) {
+    json sources = json::array();
+    for (const auto& [file, sha] : map.other_sources) sources.push_back({{"file", file}, {"sha256", sha}});
+    env["other_sources"] = sources;
+  }
+  if (spec.grid.cell_size) env["cell_size"] = *spec.grid.cell_size;
+  if (spec.grid.simplify) env["simplify"] = *spec.grid.simplify;
+  if (spec.grid.component != "largest") env["component"] = spec.grid.component;
   if (!map.error.empty()) env["map_error"] = map.error;
   return env;
+}
+
+json figures_json(const FigureSettings& f) {
+  return {{"enabled", f.enabled}, {"formats", f.formats}, {"backend", f.backend}, {"width", f.width_px},
+          {"dpi", f.dpi},         {"runs", f.run_figures}, {"envelope", f.envelope}, {"path", f.path}};
 }
 
 void write_tables(const fs::path& out, const std::vector<JobRecord>& records) {
@@ -415,6 +444,7 @@ BatchOutcome run_batch(const BatchConfig& config, const BatchOptions& options) {
       {"host", host_name()},
       {"threads", jobs_threads},
       {"peak_rss_mb", peak_rss_mb()},
+      {"figures", figures_json(config.figures)},
   };
   io::write_file_atomically(options.out / "manifest.json", json_text(manifest));
   return outcome;
@@ -518,6 +548,28 @@ BatchOutcome merge_results(const std::vector<fs::path>& shards, const fs::path& 
   manifest["finished_at"] = utc_now();
   io::write_file_atomically(out / "manifest.json", json_text(manifest));
   return outcome;
+}
+
+FigureSettings figure_settings_of(const fs::path& dir) {
+  FigureSettings f;
+  try {
+    const json manifest = json::parse(io::read_file(dir / "manifest.json"));
+    if (!manifest.contains("figures")) return f;
+    const json& j = manifest.at("figures");
+    f.enabled = j.at("enabled").get<bool>();
+    f.formats = j.at("formats").get<std::vector<std::string>>();
+    f.backend = j.at("backend").get<std::string>();
+    f.width_px = j.at("width").get<int>();
+    f.dpi = j.at("dpi").get<double>();
+    f.run_figures = j.at("runs").get<bool>();
+    f.envelope = j.at("envelope").get<bool>();
+    f.path = j.at("path").get<bool>();
+  } catch (const io::InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw io::InputError((dir / "manifest.json").string() + ": figures: " + e.what());
+  }
+  return f;
 }
 
 }  // namespace surecover::batch

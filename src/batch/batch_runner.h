@@ -50,4 +50,9 @@ BatchOutcome run_batch(const BatchConfig& config, const BatchOptions& options);
 BatchOutcome merge_results(const std::vector<std::filesystem::path>& shards,
                            const std::filesystem::path& out);
 
+// The figure settings a result directory's manifest.json records (those of its config;
+// a merged directory keeps its shards'), or the defaults when it records none. Throws
+// io::InputError naming the manifest when it is unreadable or malformed.
+FigureSettings figure_settings_of(const std::filesystem::path& dir);
+
 }  // namespace surecover::batch

@@ -2,6 +2,7 @@
 #include "cli/batch_command.h"
 
 #include "batch/batch_runner.h"
+#include "cli/batch_figures.h"
 #include "cli/exit_codes.h"
 #include "io/input_error.h"
 
@@ -20,6 +21,7 @@ struct BatchArgs {
   bool resume = false;
   bool quiet = false;
   bool validate = false;
+  bool no_figures = false;
   int validate_trials = 200;
   int validate_points = 1000;
 };
@@ -27,6 +29,22 @@ struct BatchArgs {
 void report(const char* what, const batch::BatchOutcome& o, const std::string& out) {
   std::cout << what << ": " << o.jobs << " jobs (" << o.ran << " ran, " << o.skipped
             << " up to date, " << o.failed << " failed) in " << o.wall_s << " s -> " << out << "\n";
+}
+
+// The figures of a finished (or merged) result directory. false, with one error line on
+// stderr, when they cannot be drawn; the results stay as they are.
+bool figures(const char* what, const std::filesystem::path& dir, const batch::FigureSettings& settings, bool quiet) {
+  if (!settings.enabled) return true;
+  try {
+    const render::RenderReport r = draw_batch_figures(dir, settings);
+    if (!quiet)
+      std::cout << what << ": " << r.files.size() << " figures in " << r.read_s + r.render_s << " s -> "
+                << (dir / "figures").string() << "\n";
+    return true;
+  } catch (const std::exception& e) {  // io::InputError, or options that give no figure
+    std::cerr << what << ": error: figures: " << io::one_line(e.what()) << "\n";
+    return false;
+  }
 }
 
 int run_batch_command(const BatchArgs& args) {
@@ -54,7 +72,10 @@ int run_batch_command(const BatchArgs& args) {
     if (!args.quiet) report("surecover batch", outcome, options.out.string());
     if (!args.quiet && outcome.violated > 0)
       std::cout << "surecover batch: " << outcome.violated << " runs violate their claims (see summary.csv)\n";
-    return outcome.failed > 0 || outcome.violated > 0 ? kExitFailure : kExitOk;
+    // A shard holds part of the jobs: its figures would mislead; `merge` draws them.
+    const bool drawn = options.shard || args.no_figures ||
+                       figures("surecover batch", options.out, config.figures, args.quiet);
+    return outcome.failed > 0 || outcome.violated > 0 || !drawn ? kExitFailure : kExitOk;
   } catch (const io::InputError& e) {
     std::cerr << "surecover batch: error: " << io::one_line(e.what()) << "\n";
     return kExitBadInput;
@@ -72,6 +93,7 @@ void add_batch_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--shard", args->shard, "Run only the K-th of N shares of the jobs, K/N");
   cmd->add_flag("--resume", args->resume, "Keep finished runs whose map, parameters and tool version are unchanged");
   cmd->add_flag("--quiet", args->quiet, "No progress output");
+  cmd->add_flag("--no-figures", args->no_figures, "Do not draw the figures of output.figures after planning");
   cmd->add_flag("--validate", args->validate, "Run every plan in the independent simulator and add its findings to summary.csv");
   cmd->add_option("--validate-trials", args->validate_trials, "Simulated executions per run with --validate")->capture_default_str();
   cmd->add_option("--validate-points", args->validate_points, "Region points checked per run with --validate")->capture_default_str();
@@ -81,10 +103,12 @@ void add_batch_command(CLI::App& app, int& exit_code) {
 void add_merge_command(CLI::App& app, int& exit_code) {
   auto shards = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>();
+  auto no_figures = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("merge", "Combine the result directories of shards into one");
   cmd->add_option("shards", *shards, "Shard result directories")->required();
   cmd->add_option("--out", *out, "Merged result directory")->required();
-  cmd->callback([shards, out, &exit_code] {
+  cmd->add_flag("--no-figures", *no_figures, "Do not draw the figures of the config's output.figures");
+  cmd->callback([shards, out, no_figures, &exit_code] {
     try {
       std::vector<std::filesystem::path> dirs(shards->begin(), shards->end());
       const batch::BatchOutcome o = batch::merge_results(dirs, *out);
@@ -92,7 +116,8 @@ void add_merge_command(CLI::App& app, int& exit_code) {
       if (o.missing > 0)
         std::cerr << "surecover merge: warning: " << o.missing << " of " << o.jobs
                   << " jobs are in none of the shards (a shard not given, not run or not finished)\n";
-      exit_code = o.failed > 0 || o.missing > 0 ? kExitFailure : kExitOk;
+      const bool drawn = *no_figures || figures("surecover merge", *out, batch::figure_settings_of(*out), false);
+      exit_code = o.failed > 0 || o.missing > 0 || !drawn ? kExitFailure : kExitOk;
     } catch (const io::InputError& e) {
       std::cerr << "surecover merge: error: " << io::one_line(e.what()) << "\n";
       exit_code = kExitBadInput;

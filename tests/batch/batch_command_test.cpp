@@ -34,11 +34,14 @@ struct Counts {
   int jobs = -1, ran = -1, skipped = -1, failed = -1;
 };
 
-// The counts of "surecover batch: N jobs (R ran, S up to date, F failed) in T s -> DIR".
+// The counts of "surecover batch: N jobs (R ran, S up to date, F failed) in T s -> DIR",
+// stdout's first line; a second one may tell where the figures went.
 Counts counts(const Outcome& r) {
   std::smatch m;
   Counts c;
-  const std::regex line("^surecover (batch|merge): (\\d+) jobs \\((\\d+) ran, (\\d+) up to date, (\\d+) failed\\) in [^ ]+ s -> .+\n$");
+  const std::regex line(
+      "^surecover (batch|merge): (\\d+) jobs \\((\\d+) ran, (\\d+) up to date, (\\d+) failed\\) in [^ ]+ s -> [^\n]+\n"
+      "(surecover (batch|merge): \\d+ figures in [^ ]+ s -> [^\n]+\n)?$");
   if (!std::regex_match(r.out, m, line)) {
     ADD_FAILURE() << "unexpected stdout: " << r.out << "\nstderr: " << r.err;
     return c;
@@ -138,6 +141,42 @@ TEST_F(BatchCommand, GoodRunExitsZeroAndUsesTheConfigsOutputDir) {
   expect_counts(r, 1, 1, 0, 0);
   EXPECT_NE(r.out.find("-> " + (dir_ / "results/here").string()), std::string::npos) << r.out;
   EXPECT_EQ(dir_.entries(dir_ / "results/here/runs/square/theta_4.0"), kRunFiles);
+  // The figures of output.figures (default PNG and SVG) are drawn after planning.
+  EXPECT_NE(r.out.find("figures in"), std::string::npos) << r.out;
+  EXPECT_EQ(dir_.entries(dir_ / "results/here/figures"),
+            (std::set<std::string>{"coverage_ratio.png", "coverage_ratio.svg", "heatmap_square.png", "heatmap_square.svg",
+                                   "run_square_theta_4.0.png", "run_square_theta_4.0.svg"}));
+}
+
+TEST_F(BatchCommand, FiguresFollowTheConfigAndAreLeftOutOfShards) {
+  const std::string envs = "environments:\n  - { name: square, map: " + kSquare + " }\n";
+  const fs::path config = dir_.write(
+      "sweep.yaml", "name: figs\ntheta_max_deg: [3.0, 4.0]\n" + envs +
+                        "output: { figures: { formats: [pdf], runs: false, width: 400 } }\n");
+  Outcome r = surecover({"batch", config.string(), "--out", (dir_ / "pdf").string(), "--jobs", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(dir_.entries(dir_ / "pdf/figures"), (std::set<std::string>{"coverage_ratio.pdf", "heatmap_square.pdf"}));
+  EXPECT_EQ(slurp(dir_ / "pdf/figures/heatmap_square.pdf").rfind("%PDF-", 0), 0u);
+
+  // A shard draws nothing; the merge draws what the config asks for.
+  for (const char* k : {"1", "2"}) {
+    r = surecover({"batch", config.string(), "--out", (dir_ / ("s" + std::string(k))).string(), "--shard",
+                   std::string(k) + "/2"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / ("s" + std::string(k)) / "figures"));
+  }
+  r = surecover({"merge", (dir_ / "s1").string(), (dir_ / "s2").string(), "--out", (dir_ / "m").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(dir_.entries(dir_ / "m/figures"), (std::set<std::string>{"coverage_ratio.pdf", "heatmap_square.pdf"}));
+
+  // --no-figures, and figures: false.
+  r = surecover({"batch", config.string(), "--out", (dir_ / "none").string(), "--no-figures"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "none/figures"));
+  const fs::path off = dir_.write("off.yaml", "name: off\ntheta_max_deg: [4.0]\n" + envs + "output: { figures: false }\n");
+  r = surecover({"batch", off.string(), "--out", (dir_ / "off").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "off/figures"));
 }
 
 TEST_F(BatchCommand, ValidateAddsSimulatorFindingsAndResumeValidatesWithoutReplanning) {

@@ -360,6 +360,73 @@ TEST(BatchConfigErrors, Duplicates) {
                48, "environments[0].theta_max_deg[1]", {"twice"});
 }
 
+// ---------------------------------------------------------------------------------------
+// Grid maps and figures.
+
+TEST(BatchConfig, GridMapSettingsPerEnvironment) {
+  const BatchConfig c = parse_batch_config(
+      "name: g\ntheta_max_deg: [1]\nenvironments:\n"
+      "  - { name: a, map: a.map, cell_size: 0.5, simplify: 0.02, component: 'containing:1.5,2' }\n"
+      "  - { name: b, map: b.yaml }\n",
+      kFile);
+  ASSERT_EQ(c.environments.size(), 2u);
+  EXPECT_EQ(c.environments[0].grid.cell_size, 0.5);
+  EXPECT_EQ(c.environments[0].grid.simplify, 0.02);
+  EXPECT_EQ(c.environments[0].grid.component, "containing:1.5,2");
+  EXPECT_FALSE(c.environments[1].grid.cell_size);
+  EXPECT_FALSE(c.environments[1].grid.simplify);
+  EXPECT_EQ(c.environments[1].grid.component, "largest");
+}
+
+TEST(BatchConfig, FiguresDefaultOnOffAndSettings) {
+  const BatchConfig d = parse_batch_config("name: f\ntheta_max_deg: [1]\n" + std::string(kEnv), kFile);
+  EXPECT_TRUE(d.figures.enabled);
+  EXPECT_EQ(d.figures.formats, (std::vector<std::string>{"png", "svg"}));
+  EXPECT_EQ(d.figures.backend, "cairo");
+  EXPECT_EQ(d.figures.width_px, 1600);
+  const BatchConfig off = parse_batch_config("name: f\ntheta_max_deg: [1]\n" + kEnv + "output: { figures: false }\n", kFile);
+  EXPECT_FALSE(off.figures.enabled);
+  const BatchConfig s = parse_batch_config(
+      "name: f\ntheta_max_deg: [1]\n" + kEnv +
+          "output:\n  figures: { formats: [pdf, png], backend: osmesa, width: 800, dpi: 300, runs: false, envelope: true, path: true }\n",
+      kFile);
+  EXPECT_TRUE(s.figures.enabled);
+  EXPECT_EQ(s.figures.formats, (std::vector<std::string>{"pdf", "png"}));
+  EXPECT_EQ(s.figures.backend, "osmesa");
+  EXPECT_EQ(s.figures.width_px, 800);
+  EXPECT_EQ(s.figures.dpi, 300.0);
+  EXPECT_FALSE(s.figures.run_figures);
+  EXPECT_TRUE(s.figures.envelope);
+  EXPECT_TRUE(s.figures.path);
+}
+
+TEST(BatchConfigErrors, GridMapSettings) {
+  const std::string head = "name: t\ntheta_max_deg: [1]\nenvironments:\n";
+  expect_error(head + "  - { name: a, map: a.map, cell_size: -1 }\n", 4, 39, "environments[0].cell_size", {"positive"});
+  expect_error(head + "  - { name: a, map: a.map, cell_size: big }\n", 4, 39, "environments[0].cell_size", {"number"});
+  expect_error(head + "  - { name: a, map: a.map, simplify: 0.3 }\n", 4, 38, "environments[0].simplify",
+               {"smaller than the robot radius"});
+  expect_error(head + "  - { name: a, map: a.map, simplify: -0.1 }\n", 4, 38, "environments[0].simplify", {"non-negative"});
+  expect_error(head + "  - { name: a, map: a.map, component: biggest }\n", 4, 39, "environments[0].component",
+               {"largest or containing:X,Y", "biggest"});
+  expect_error(head + "  - { name: a, map: a.map, component: 'containing:1' }\n", 4, 39, "environments[0].component",
+               {"containing:X,Y"});
+}
+
+TEST(BatchConfigErrors, Figures) {
+  const std::string head = "name: t\ntheta_max_deg: [1]\n" + kEnv;
+  expect_error(head + "output: { figures: maybe }\n", 5, 20, "output.figures", {"true or false"});
+  expect_error(head + "output: { figures: [png] }\n", 5, 20, "output.figures", {"mapping"});
+  expect_error(head + "output: { figures: { formats: [gif] } }\n", 5, 32, "output.figures.formats[0]", {"png, svg or pdf", "gif"});
+  expect_error(head + "output: { figures: { formats: [png, png] } }\n", 5, 37, "output.figures.formats[1]", {"twice"});
+  expect_error(head + "output: { figures: { formats: [] } }\n", 5, 31, "output.figures.formats", {"non-empty"});
+  expect_error(head + "output: { figures: { backend: opengl } }\n", 5, 31, "output.figures.backend", {"cairo or osmesa"});
+  expect_error(head + "output: { figures: { width: 100 } }\n", 5, 29, "output.figures.width", {"200 .. 16384"});
+  expect_error(head + "output: { figures: { width: 800.5 } }\n", 5, 29, "output.figures.width", {"whole number"});
+  expect_error(head + "output: { figures: { dpi: 0 } }\n", 5, 27, "output.figures.dpi", {"> 0"});
+  expect_error(head + "output: { figures: { colour: red } }\n", 5, 22, "output.figures.colour", {"unknown key"});
+}
+
 TEST(BatchConfigErrors, EnvironmentNamesMustBeFolderNames) {
   for (const char* name : {"a/b", "/a", "a\\\\b", ".hidden", "..", "\"\""}) {
     SCOPED_TRACE(name);

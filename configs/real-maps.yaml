@@ -1,0 +1,20 @@
+# The real public maps of ../shared/real-maps (ROS map_server occupancy grids and Moving AI
+# grid maps; sources in ../shared/real-maps/SOURCES.md), imported on the fly and planned at
+# four error bounds. Paths are relative to this file: the shared folder sits beside the
+# repository.
+#
+# Robot and cells: the default 0.3 m disk, except in the TurtleBot3 sandbox, which was
+# built for a TurtleBot3 (a Burger is 0.105 m in radius; with 0.3 m the gaps between its
+# pillars leave no step). Moving AI maps have no scale: cells of 0.5 m make their 4-cell
+# corridors 2 m wide; room-32-32-4 has 1-cell doors, so 0.65 m cells (wider than the robot).
+name: real-maps
+robot: { radius: 0.3 }
+theta_max_deg: [0.5, 1.0, 2.0, 3.0]
+environments:
+  - { name: depot, map: ../../shared/real-maps/ros/nav2_depot/depot.yaml }
+  - { name: tb3_sandbox, map: ../../shared/real-maps/ros/nav2_tb3_sandbox/tb3_sandbox.yaml, radius: 0.1 }
+  - { name: lse_arena, map: ../../shared/real-maps/ros/navtut_lse_arena/lse_arena.yaml }
+  - { name: arena, map: ../../shared/real-maps/movingai/pibt2_arena.map, cell_size: 0.5 }
+  - { name: maze_32_32_4, map: ../../shared/real-maps/movingai/pibt2_maze-32-32-4.map, cell_size: 0.5 }
+  - { name: room_32_32_4, map: ../../shared/real-maps/movingai/pibt2_room-32-32-4.map, cell_size: 0.65 }
+output: { dir: ../out/real-maps }

@@ -8,7 +8,12 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <grp.h>
+#include <pwd.h>
 #include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 
@@ -120,8 +125,40 @@ TEST(OutputFailure, FullDiskKeepsTheEarlierBatchResults) {
 }
 
 // A result directory that became read-only: exit 2 naming it, earlier results untouched.
+// Runs build/surecover as the unprivileged user `nobody` (the test runs as root, which
+// ignores permission bits): fork, drop group and user, exec. stdout and stderr go to files
+// opened before the privileges are dropped.
+Outcome run_as_nobody(const std::vector<std::string>& args, const TempDir& scratch) {
+  const passwd* nobody = ::getpwnam("nobody");
+  if (nobody == nullptr) {
+    ADD_FAILURE() << "no user 'nobody'";
+    return {};
+  }
+  const fs::path out_file = scratch / "stdout.txt", err_file = scratch / "stderr.txt";
+  std::vector<std::string> argv_text = {SURECOVER_BINARY};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int out = ::open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err = ::open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (out < 0 || err < 0 || ::dup2(out, STDOUT_FILENO) < 0 || ::dup2(err, STDERR_FILENO) < 0) ::_exit(120);
+    if (::setgroups(0, nullptr) != 0 || ::setgid(nobody->pw_gid) != 0 || ::setuid(nobody->pw_uid) != 0) ::_exit(121);
+    ::execv(argv[0], argv.data());
+    ::_exit(122);
+  }
+  Outcome r;
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = testing::slurp(out_file);
+  r.err = testing::slurp(err_file);
+  return r;
+}
+
 TEST(OutputFailure, ReadOnlyResultDirectoryKeepsTheEarlierResults) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root ignores permission bits (the corpus covers /proc)";
   const TempDir scratch;
   const fs::path config = write_config(scratch);
   const fs::path out = scratch / "results";
@@ -131,8 +168,20 @@ TEST(OutputFailure, ReadOnlyResultDirectoryKeepsTheEarlierResults) {
   std::vector<fs::path> dirs = {out};
   for (const auto& e : fs::recursive_directory_iterator(out))
     if (e.is_directory()) dirs.push_back(e.path());
-  for (const fs::path& d : dirs) fs::permissions(d, fs::perms::owner_write, fs::perm_options::remove);
-  const Outcome r = run_limited(args, scratch, 0);
+  const fs::perms write = fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write;
+  for (const fs::path& d : dirs) fs::permissions(d, write, fs::perm_options::remove);
+  Outcome r;
+  if (::geteuid() == 0) {
+    // Root ignores permission bits: the batch runs as `nobody`, who may read the scratch
+    // folder, the config and the maps, and execute the binary, but write nothing of `out`.
+    fs::permissions(scratch.path(), fs::perms::others_read | fs::perms::others_exec, fs::perm_options::add);
+    for (const auto& e : fs::recursive_directory_iterator(scratch.path()))
+      fs::permissions(e.path(), e.is_directory() ? fs::perms::others_read | fs::perms::others_exec : fs::perms::others_read,
+                      fs::perm_options::add);
+    r = run_as_nobody(args, scratch);
+  } else {
+    r = run_limited(args, scratch, 0);
+  }
   for (const fs::path& d : dirs) fs::permissions(d, fs::perms::owner_write, fs::perm_options::add);
   expect_clean_failure(r, out.string());
   EXPECT_EQ(snapshot(out), before);

@@ -73,7 +73,21 @@ TEST(Environment, RejectsInvalidGeometryWithAReason) {
   expect_error(nan, "non-finite");
   Polygon outside = square(4, true);
   outside.holes.push_back({{10, 10}, {11, 10}, {11, 11}, {10, 11}});
-  expect_error(outside, "invalid polygon");
+  expect_error(outside, "hole 1 reaches outside the outer ring");
+  // Only the bounding box is tested first: a hole outside the ring but inside its box is
+  // still found by is_valid; a hole vertex exactly on the box (touching the wall) is fine.
+  Polygon notch;
+  notch.outer = {{0, 0}, {10, 0}, {10, 10}, {6, 10}, {6, 2}, {4, 2}, {4, 10}, {0, 10}};
+  Polygon in_notch = notch;
+  in_notch.holes.push_back({{4.5, 5}, {5.5, 5}, {5.5, 6}, {4.5, 6}});
+  expect_error(in_notch, "interior rings defined outside");
+  Polygon touching = square(6, true);
+  touching.holes.push_back({{3, 0}, {4, 1}, {3, 2}, {2, 1}});
+  EXPECT_NO_THROW(Environment::from_polygon(touching));
+  // Found by fuzz_wkt: a far hole vertex overflowed is_valid's integer rescaling.
+  Polygon far = square(4, true);
+  far.holes.push_back({{1, 1}, {77777777, 2}, {1, 3}});
+  expect_error(far, "hole 1 reaches outside the outer ring");
   Polygon overlapping = square(10, true);
   overlapping.holes.push_back({{2, 2}, {5, 2}, {5, 5}, {2, 5}});
   overlapping.holes.push_back({{4, 4}, {7, 4}, {7, 7}, {4, 7}});

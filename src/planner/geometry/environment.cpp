@@ -51,6 +51,19 @@ Environment Environment::from_polygon(const Polygon& raw) {
   for (std::size_t h = 0; h < raw.holes.size(); ++h)
     clean.holes.push_back(clean_ring(raw.holes[h], "hole " + std::to_string(h + 1)));
 
+  // A hole with a vertex outside the outer ring's bounding box is outside W: rejected
+  // before is_valid, whose integer rescaling overflows (signed, undefined) on such spans
+  // in Boost 1.74 (found by fuzz_wkt: tests/corpus/bad/wkt_hole_far_outside.wkt).
+  Vec2 lo = clean.outer.front(), hi = clean.outer.front();
+  for (const Vec2& v : clean.outer) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  for (std::size_t h = 0; h < clean.holes.size(); ++h)
+    for (const Vec2& v : clean.holes[h])
+      if (v.x() < lo.x() || v.y() < lo.y() || v.x() > hi.x() || v.y() > hi.y())
+        throw GeometryError("invalid polygon: hole " + std::to_string(h + 1) + " reaches outside the outer ring");
+
   bgx::Polygon b = bgx::to_boost(clean);
   boost::geometry::correct(b);  // orientation: outer CCW, holes CW (this model's order)
   std::string reason;

@@ -7,6 +7,7 @@ project(surecover VERSION 0.1.0 LANGUAGES CXX)
 #   surecover_io       readers/writers (yaml-cpp, nlohmann-json) around the planner
 #   surecover_batch    batch runner: configs, jobs, run folders, tables (OpenSSL for hashes)
 #   surecover_render   figures from saved results (render/: Cairo, OSMesa, FreeType, libpng)
+#   surecover_reports  HTML index, diffs, OMPL benchmark log from saved results (reports/)
 #   surecover          the command-line tool (CLI11)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -38,6 +39,7 @@ include(cmake/SurecoverTargets.cmake)
 
 add_subdirectory(src)
 add_subdirectory(render)
+add_subdirectory(reports)
 
 if(SURECOVER_BUILD_TESTS)
   enable_testing()

@@ -4,6 +4,7 @@
 #include "batch/batch_runner.h"
 #include "cli/batch_figures.h"
 #include "cli/exit_codes.h"
+#include "cli/report_command.h"
 #include "io/input_error.h"
 
 #include <iostream>
@@ -22,6 +23,7 @@ struct BatchArgs {
   bool quiet = false;
   bool validate = false;
   bool no_figures = false;
+  bool no_report = false;
   int validate_trials = 200;
   int validate_points = 1000;
 };
@@ -75,7 +77,9 @@ int run_batch_command(const BatchArgs& args) {
     // A shard holds part of the jobs: its figures would mislead; `merge` draws them.
     const bool drawn = options.shard || args.no_figures ||
                        figures("surecover batch", options.out, config.figures, args.quiet);
-    return outcome.failed > 0 || outcome.violated > 0 || !drawn ? kExitFailure : kExitOk;
+    // The report and OMPL log describe the whole config: not for a shard either.
+    const bool reported = options.shard || args.no_report || write_reports("surecover batch", options.out, args.quiet);
+    return outcome.failed > 0 || outcome.violated > 0 || !drawn || !reported ? kExitFailure : kExitOk;
   } catch (const io::InputError& e) {
     std::cerr << "surecover batch: error: " << io::one_line(e.what()) << "\n";
     return kExitBadInput;
@@ -94,6 +98,7 @@ void add_batch_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--resume", args->resume, "Keep finished runs whose map, parameters and tool version are unchanged");
   cmd->add_flag("--quiet", args->quiet, "No progress output");
   cmd->add_flag("--no-figures", args->no_figures, "Do not draw the figures of output.figures after planning");
+  cmd->add_flag("--no-report", args->no_report, "Do not write DIR/index.html and DIR/ompl.log after planning");
   cmd->add_flag("--validate", args->validate, "Run every plan in the independent simulator and add its findings to summary.csv");
   cmd->add_option("--validate-trials", args->validate_trials, "Simulated executions per run with --validate")->capture_default_str();
   cmd->add_option("--validate-points", args->validate_points, "Region points checked per run with --validate")->capture_default_str();
@@ -104,11 +109,13 @@ void add_merge_command(CLI::App& app, int& exit_code) {
   auto shards = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>();
   auto no_figures = std::make_shared<bool>(false);
+  auto no_report = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("merge", "Combine the result directories of shards into one");
   cmd->add_option("shards", *shards, "Shard result directories")->required();
   cmd->add_option("--out", *out, "Merged result directory")->required();
   cmd->add_flag("--no-figures", *no_figures, "Do not draw the figures of the config's output.figures");
-  cmd->callback([shards, out, no_figures, &exit_code] {
+  cmd->add_flag("--no-report", *no_report, "Do not write DIR/index.html and DIR/ompl.log");
+  cmd->callback([shards, out, no_figures, no_report, &exit_code] {
     try {
       std::vector<std::filesystem::path> dirs(shards->begin(), shards->end());
       const batch::BatchOutcome o = batch::merge_results(dirs, *out);
@@ -117,7 +124,8 @@ void add_merge_command(CLI::App& app, int& exit_code) {
         std::cerr << "surecover merge: warning: " << o.missing << " of " << o.jobs
                   << " jobs are in none of the shards (a shard not given, not run or not finished)\n";
       const bool drawn = *no_figures || figures("surecover merge", *out, batch::figure_settings_of(*out), false);
-      exit_code = o.failed > 0 || o.missing > 0 || !drawn ? kExitFailure : kExitOk;
+      const bool reported = *no_report || write_reports("surecover merge", *out, false);
+      exit_code = o.failed > 0 || o.missing > 0 || !drawn || !reported ? kExitFailure : kExitOk;
     } catch (const io::InputError& e) {
       std::cerr << "surecover merge: error: " << io::one_line(e.what()) << "\n";
       exit_code = kExitBadInput;

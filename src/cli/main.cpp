@@ -4,6 +4,7 @@
 #include "cli/import_command.h"
 #include "cli/plan_command.h"
 #include "cli/render_command.h"
+#include "cli/report_command.h"
 #include "cli/validate_command.h"
 
 #include <CLI/CLI.hpp>
@@ -25,6 +26,8 @@ int main(int argc, char** argv) {
   surecover::cli::add_merge_command(app, exit_code);
   surecover::cli::add_render_command(app, exit_code);
   surecover::cli::add_validate_command(app, exit_code);
+  surecover::cli::add_report_command(app, exit_code);
+  surecover::cli::add_diff_command(app, exit_code);
   // CLI11 reports an unknown first word only as "A subcommand is required": name it.
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;

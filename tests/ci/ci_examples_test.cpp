@@ -1,6 +1,6 @@
-// Purpose: the sharding examples under ci/ work as documented: the Slurm array script,
-// run for every task and merged, equals one unsharded run; the GitHub Actions matrix
-// workflow is valid YAML whose commands exist.
+// Purpose: the examples under ci/ work as documented: the Slurm array script, run for
+// every task and merged, equals one unsharded run; the GitHub Actions workflows (matrix,
+// nightly) are valid YAML whose commands exist.
 #include "io/atomic_file.h"
 #include "support/claimed_plan.h"
 
@@ -59,6 +59,41 @@ TEST(CiExamples, GithubMatrixWorkflowIsValidAndUsesRealCommands) {
   EXPECT_TRUE(fs::exists(testing::repo_path("configs/paper.yaml")));
   EXPECT_EQ(run(std::string(SURECOVER_BINARY) + " batch --help > /dev/null"), 0);
   EXPECT_EQ(run(std::string(SURECOVER_BINARY) + " merge --help > /dev/null"), 0);
+}
+
+TEST(CiExamples, NightlyWorkflowRunsThePaperBatchAndDiffsAgainstTheBaseline) {
+  const YAML::Node wf = YAML::LoadFile(testing::repo_path("ci/github/nightly.yml"));
+  // Nightly cron (five fields) and the manual trigger.
+  const YAML::Node on = wf["on"];
+  ASSERT_TRUE(on.IsMap());
+  ASSERT_TRUE(on["schedule"].IsSequence());
+  const std::string cron = on["schedule"][0]["cron"].as<std::string>();
+  EXPECT_EQ(std::count(cron.begin(), cron.end(), ' '), 4) << cron;
+  EXPECT_TRUE(on["workflow_dispatch"]);
+  std::string commands;
+  std::vector<std::string> artifacts;
+  for (const auto& step : wf["jobs"]["paper"]["steps"]) {
+    if (step["run"]) commands += step["run"].as<std::string>() + "\n";
+    if (step["uses"] && step["uses"].as<std::string>().rfind("actions/upload-artifact", 0) == 0)
+      artifacts.push_back(step["with"]["path"].as<std::string>());
+  }
+  EXPECT_NE(commands.find("ci/setup && ci/build"), std::string::npos);
+  EXPECT_NE(commands.find("build/surecover batch configs/paper.yaml --out out/paper"), std::string::npos);
+  const std::string diff = "build/surecover diff reports/baselines/summary.csv out/paper --markdown out/diff.md";
+  EXPECT_NE(commands.find(diff), std::string::npos);
+  EXPECT_NE(commands.find("cat out/diff.md >> \"$GITHUB_STEP_SUMMARY\""), std::string::npos);
+  EXPECT_NE(commands.find("exit $status"), std::string::npos);  // a regression fails the job
+  EXPECT_NE(std::find(artifacts.begin(), artifacts.end(), "out/paper"), artifacts.end());
+  EXPECT_NE(std::find(artifacts.begin(), artifacts.end(), "out/paper/index.html"), artifacts.end());
+  EXPECT_TRUE(fs::exists(testing::repo_path("ci/setup")));
+  EXPECT_TRUE(fs::exists(testing::repo_path("configs/paper.yaml")));
+  // The committed baseline reads, and compares equal to itself.
+  const std::string baseline = testing::repo_path("reports/baselines/summary.csv");
+  const fs::path md = fs::temp_directory_path() / ("surecover-nightly-" + std::to_string(::getpid()) + ".md");
+  EXPECT_EQ(run(std::string(SURECOVER_BINARY) + " diff '" + baseline + "' '" + baseline + "' --quiet --markdown '" +
+                md.string() + "'"), 0);
+  EXPECT_NE(io::read_file(md).find("**OK: no changes (36 runs matched)**"), std::string::npos);
+  fs::remove(md);
 }
 
 }  // namespace

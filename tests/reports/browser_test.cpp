@@ -1,0 +1,72 @@
+// Purpose: the smoke batch's index.html opened in headless Chromium (Debian package
+// `chromium`, from ci/setup): it renders (the screenshot is not blank and shows the
+// inlined figures' colours) and the page logs nothing to the console (no script errors).
+#include "reports/reports_test_support.h"
+
+#include <gtest/gtest.h>
+#include <png.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace surecover::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgba;
+};
+
+Image read_png(const fs::path& file) {
+  Image img;
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, file.c_str())) return img;
+  image.format = PNG_FORMAT_RGBA;
+  img.rgba.resize(PNG_IMAGE_SIZE(image));
+  if (!png_image_finish_read(&image, nullptr, img.rgba.data(), 0, nullptr)) return {};
+  img.width = static_cast<int>(image.width);
+  img.height = static_cast<int>(image.height);
+  return img;
+}
+
+TEST(Browser, HeadlessChromiumRendersThePageWithoutConsoleErrors) {
+  ASSERT_EQ(std::system("command -v chromium > /dev/null"), 0) << "chromium is not installed: run ci/setup";
+  const fs::path page = smoke_results() / "index.html";
+  const TempDir scratch;
+  const fs::path shot = scratch / "shot.png";
+  const fs::path log = scratch / "chromium.log";
+  const std::string command = "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-background-networking "
+                              "--no-first-run --user-data-dir='" + (scratch / "profile").string() +
+                              "' --enable-logging=stderr --v=0 --hide-scrollbars --window-size=1280,2400 --screenshot='" +
+                              shot.string() + "' 'file://" + page.string() + "' > /dev/null 2> '" + log.string() + "'";
+  ASSERT_EQ(std::system(command.c_str()), 0) << slurp(log);
+  // Chromium logs every console message of the page (console.log, errors, uncaught
+  // exceptions) as "...:CONSOLE(...)": the page must log none.
+  const std::string messages = slurp(log);
+  for (std::size_t at = messages.find("CONSOLE"); at != std::string::npos; at = messages.find("CONSOLE", at + 1)) {
+    const std::size_t begin = messages.rfind('\n', at), end = messages.find('\n', at);
+    ADD_FAILURE() << "console message: " << messages.substr(begin + 1, end - begin - 1);
+  }
+  EXPECT_EQ(messages.find("Uncaught"), std::string::npos);
+
+  const Image img = read_png(shot);
+  ASSERT_EQ(img.width, 1280);
+  ASSERT_EQ(img.height, 2400);
+  // Not blank: a good share of non-white pixels (text, tables, figures), and colours of
+  // the viridis heat maps (saturated pixels), which only the inlined figures bring.
+  std::size_t ink = 0, coloured = 0;
+  for (std::size_t i = 0; i + 3 < img.rgba.size(); i += 4) {
+    const int r = img.rgba[i], g = img.rgba[i + 1], b = img.rgba[i + 2];
+    if (r < 240 || g < 240 || b < 240) ++ink;
+    if (std::max({r, g, b}) - std::min({r, g, b}) > 80) ++coloured;
+  }
+  const double pixels = static_cast<double>(img.width) * img.height;
+  EXPECT_GT(ink / pixels, 0.03) << ink;
+  EXPECT_GT(coloured / pixels, 0.005) << coloured;
+}
+
+}  // namespace
+}  // namespace surecover::testing

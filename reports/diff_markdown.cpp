@@ -34,7 +34,10 @@ std::string row_text(const SummaryRow& r) {
 std::string diff_markdown(const DiffResult& d) {
   std::string out = "## surecover diff\n\n";
   out += "OLD: " + side_text(d.old_side) + "  \nNEW: " + side_text(d.new_side) + "\n\n";
-  out += (d.regressions() > 0 ? "**Regression: " : "**OK: ") + verdict(d) + "**\n\n";
+  // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
+  out += d.regressions() > 0 ? "**Regression: " : "**OK: ";
+  out += verdict(d);
+  out += "**\n\n";
   // A CI summary stays short: the changed runs, or every run when there are few.
   std::vector<const RunDiff*> shown;
   for (const RunDiff& r : d.runs)
@@ -42,7 +45,11 @@ std::string diff_markdown(const DiffResult& d) {
   if (!shown.empty()) {
     out += shown.size() == d.runs.size() ? "### Runs\n\n" : "### Changed runs\n\n";
     out += "|";
-    for (const std::string& c : diff_columns()) out += " " + c + " |";
+    for (const std::string& c : diff_columns()) {
+      out += ' ';
+      out += c;
+      out += " |";
+    }
     out += "\n|";
     for (std::size_t i = 0; i < diff_columns().size(); ++i) out += i < 2 || i == 10 ? " --- |" : " ---: |";
     out += "\n";
@@ -50,7 +57,11 @@ std::string diff_markdown(const DiffResult& d) {
       out += "|";
       std::vector<std::string> cells = diff_cells(*r);
       if (r->regression) cells.back() = "**regression**";
-      for (const std::string& c : cells) out += " " + cell(c) + " |";
+      for (const std::string& c : cells) {
+        out += ' ';
+        out += cell(c);
+        out += " |";
+      }
       out += "\n";
     }
     out += "\n";

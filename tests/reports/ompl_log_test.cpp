@@ -94,7 +94,9 @@ TEST(OmplLog, FieldCountsFollowTheBenchmarkLogFormat) {
       ASSERT_EQ(values.size(), static_cast<std::size_t>(properties)) << l[i];
       for (std::size_t q = 0; q < values.size(); ++q) {
         if (names[q] == "coverage ratio REAL") ratio_of[name] = values[q];
-        if (!values[q].empty()) EXPECT_NO_THROW(std::stod(values[q])) << names[q] << ": " << values[q];
+        if (!values[q].empty()) {
+          EXPECT_NO_THROW(std::stod(values[q])) << names[q] << ": " << values[q];
+        }
       }
     }
     EXPECT_EQ(l[i++], ".");

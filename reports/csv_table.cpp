@@ -13,6 +13,7 @@ std::vector<CsvRow> parse_csv(const std::string& text, const std::string& file) 
   bool was_quoted = false;   // the current field started with a quote
   bool row_has_data = false; // anything seen on this row (an empty line is not a row)
   int line = 1;
+  int quote_line = 0;        // where the open quoted field started
   row.line = 1;
   const auto fail = [&](const std::string& what) {
     throw io::InputError(io::located_message(file, line, 0, "", what));
@@ -63,12 +64,16 @@ std::vector<CsvRow> parse_csv(const std::string& text, const std::string& file) 
       if (!field.empty() || was_quoted) fail("quote inside an unquoted field");
       quoted = true;
       was_quoted = true;
+      quote_line = line;
     } else {
       if (was_quoted) fail("text after a closing quote");
       field += c;
     }
   }
-  if (quoted) fail("unterminated quoted field");
+  if (quoted) {
+    line = quote_line;
+    fail("unterminated quoted field");
+  }
   end_row();
   return rows;
 }

@@ -4,7 +4,7 @@
 #include "batch/job.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
-#include "render/result_set.h"
+#include "io/wkt.h"
 
 #include <algorithm>
 #include <map>
@@ -23,20 +23,27 @@ Side side_of(const ResultInput& in) {
   return s;
 }
 
-// Regions of a directory's successful runs, by (environment, theta), with W.
-struct Regions {
-  std::map<Key, const render::RunResult*> runs;
-  std::map<std::string, const Polygon*> environments;
-  render::ResultSet set;
-};
+MultiPolygon read_region(const fs::path& file) {
+  try {
+    return io::multipolygon_from_wkt(io::read_file(file));
+  } catch (const io::WktError& e) {
+    throw io::InputError(file.string() + ": " + e.what());
+  }
+}
 
-void load_regions(const ResultInput& in, Regions& out) {
-  std::error_code ec;
-  if (in.bare_summary || !fs::is_directory(in.dir / "runs", ec)) return;
-  out.set = render::read_result_dir(in.dir, false);
-  for (const render::EnvironmentResult& e : out.set.environments) {
-    out.environments[e.name] = &e.environment;
-    for (const render::RunResult& r : e.runs) out.runs[{e.name, r.theta_max_deg}] = &r;
+// W as planned (plan.json environment_wkt), skipping the steps (plan.json can be tens of MB).
+Polygon read_environment(const fs::path& plan_file) {
+  const nlohmann::json::parser_callback_t skip_steps = [](int depth, nlohmann::json::parse_event_t event,
+                                                          nlohmann::json& parsed) {
+    return !(event == nlohmann::json::parse_event_t::key && depth == 1 && parsed == "steps");
+  };
+  try {
+    const nlohmann::json plan = nlohmann::json::parse(io::read_file(plan_file), skip_steps);
+    return io::polygon_from_wkt(plan.at("environment_wkt").get<std::string>());
+  } catch (const io::InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw io::InputError(plan_file.string() + ": environment_wkt: " + io::one_line(e.what()));
   }
 }
 
@@ -75,12 +82,7 @@ DiffResult diff_results(const ResultInput& old_in, const ResultInput& new_in, co
       d.notes.push_back(which + " has no timings.csv: no runtime ratio");
   }
 
-  Regions old_regions, new_regions;
   const bool areas = options.areas && !old_in.bare_summary && !new_in.bare_summary;
-  if (areas) {
-    load_regions(old_in, old_regions);
-    load_regions(new_in, new_regions);
-  }
 
   std::map<Key, const SummaryRow*> old_rows;
   for (const SummaryRow& r : old_in.summary.rows) old_rows[{r.environment, r.theta_max_deg}] = &r;
@@ -118,29 +120,24 @@ DiffResult diff_results(const ResultInput& old_in, const ResultInput& new_in, co
     } else if (!o.ok() || !n.ok()) {
       r.area_note = "failed run";
     } else {
-      const auto ro = old_regions.runs.find(key), rn = new_regions.runs.find(key);
-      if (ro == old_regions.runs.end() || rn == new_regions.runs.end()) {
+      const fs::path fo = old_in.run_dir(o) / "ccr.wkt", fn = new_in.run_dir(n) / "ccr.wkt";
+      std::error_code ec;
+      if (!fs::exists(fo, ec) || !fs::exists(fn, ec)) {
         r.area_note = "ccr.wkt missing";
-      } else {
+      } else if (io::read_file(fo) == io::read_file(fn)) {
         // Byte-identical regions (the usual case for an unchanged planner) need no geometry.
-        const fs::path fo = old_in.run_dir(o) / "ccr.wkt", fn = new_in.run_dir(n) / "ccr.wkt";
-        if (io::read_file(fo) == io::read_file(fn)) {
-          r.area = AreaChange{};
-        } else {
-          try {
-            r.area = area_change(ro->second->ccr, rn->second->ccr);
-          } catch (const GeometryError& e) {
-            throw io::InputError(fo.string() + " / " + fn.string() + ": " + e.what());
-          }
-          if (r.area->gained_area > 0.0 || r.area->lost_area > 0.0) r.changed = true;
-          r.new_region = rn->second->ccr;
+        r.area = AreaChange{};
+      } else {
+        try {
+          r.area = area_change(read_region(fo), r.new_region = read_region(fn));
+        } catch (const GeometryError& e) {
+          throw io::InputError(fo.string() + " / " + fn.string() + ": " + e.what());
         }
+        if (r.area->gained_area > 0.0 || r.area->lost_area > 0.0) r.changed = true;
+        const fs::path plan = new_in.run_dir(n) / "plan.json";
+        r.environment = read_environment(fs::exists(plan, ec) ? plan : old_in.run_dir(o) / "plan.json");
       }
     }
-    if (const auto w = new_regions.environments.find(n.environment); w != new_regions.environments.end())
-      r.environment = *w->second;
-    else if (const auto w2 = old_regions.environments.find(n.environment); w2 != old_regions.environments.end())
-      r.environment = *w2->second;
     d.runs.push_back(std::move(r));
   }
   for (const SummaryRow& o : old_in.summary.rows)

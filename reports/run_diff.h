@@ -27,7 +27,7 @@ struct RunDiff {
   std::optional<double> runtime_ratio;   // new wall time / old wall time (timings.csv)
   std::optional<AreaChange> area;        // both sides' ccr.wkt
   std::string area_note;                 // why there is no area (bare summary, failed run, ...)
-  Polygon environment;                   // W of the run (new side, else old), for a picture
+  Polygon environment;                   // W (new side's plan.json, else old) when the regions differ
   MultiPolygon new_region;               // the new side's region when the regions differ
   bool regression = false;               // ratio dropped by more than the tolerance, or ok -> failed
   bool changed = false;                  // any field of the two rows differs, or the region does
@@ -61,9 +61,10 @@ struct DiffResult {
   bool identical() const;
 };
 
-// Compares two results. Reads both sides' certainly covered regions (DIR/runs/.../ccr.wkt)
-// when options.areas and both are directories. Throws io::InputError naming a malformed
-// result file.
+// Compares two results. When options.areas and both are directories, compares each
+// matched successful run's two ccr.wkt: byte-identical files mean no change; others are
+// read and intersected, and W is read from plan.json for the picture. Throws
+// io::InputError naming a malformed result file.
 DiffResult diff_results(const ResultInput& old_result, const ResultInput& new_result, const DiffOptions& options);
 
 // "maze, θmax 1.0°": how reports name a run.

@@ -1,5 +1,6 @@
 // Purpose: every file of the bad-input corpus (tests/corpus/bad/) run through build/surecover
-// with the command its README row names (plan for maps, batch for configs): the documented
+// with the command its README row names (plan for maps, batch for configs, diff for result
+// tables): the documented
 // non-zero exit status, exactly one line on stderr naming the file (or the corpus file it
 // reads, or the output path; and the file's line where the row gives one) and holding the row's message fragment, nothing on stdout, no crash (no
 // signal, no internal error 3, no hang) and no output left behind. The README's table is
@@ -31,7 +32,7 @@ constexpr auto kTimeout = std::chrono::seconds(300);
 // | `file` | command | extra arguments | exit | line | `message fragment` | notes |
 struct Case {
   std::string file;
-  std::string command;  // plan, batch, or "-" for a data file another case reads
+  std::string command;  // plan, batch, diff, or "-" for a data file another case reads
   std::string extra;    // "-", "no --out", or arguments with {file} and {out} placeholders
   int exit_code = 2;
   int line = 0;         // 0: the message has no line number
@@ -162,6 +163,9 @@ TEST_P(Corpus, FailsCleanlyWithOneLocatedLine) {
   bool own_out = c.extra.find("--out") == std::string::npos && c.extra != "no --out";
   if (c.command == "plan") {
     args.insert(args.end(), {"--theta-max", "1", "--threads", "1"});
+  } else if (c.command == "diff") {
+    args.push_back(file.string());  // the same bare summary.csv on both sides; no output
+    own_out = false;
   } else {
     ASSERT_EQ(c.command, "batch") << "unknown command in the README row of " << c.file;
     args.insert(args.end(), {"--jobs", "1", "--quiet"});

@@ -22,7 +22,7 @@ TEST(CsvTable, ErrorsNameFileAndLine) {
     parse_csv("a,b\n1,\"open\n", "t.csv");
     FAIL() << "no error";
   } catch (const io::InputError& e) {
-    EXPECT_EQ(std::string(e.what()), "t.csv:3: unterminated quoted field");
+    EXPECT_EQ(std::string(e.what()), "t.csv:2: unterminated quoted field");
   }
   EXPECT_THROW(parse_csv("a,b\n1,x\"y\n", "t.csv"), io::InputError);
   EXPECT_THROW(parse_csv("a,b\n\"x\"y,1\n", "t.csv"), io::InputError);

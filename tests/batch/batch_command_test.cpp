@@ -35,13 +35,15 @@ struct Counts {
 };
 
 // The counts of "surecover batch: N jobs (R ran, S up to date, F failed) in T s -> DIR",
-// stdout's first line; a second one may tell where the figures went.
+// stdout's first line; a second one may tell where the figures went, a third where the
+// report went.
 Counts counts(const Outcome& r) {
   std::smatch m;
   Counts c;
   const std::regex line(
       "^surecover (batch|merge): (\\d+) jobs \\((\\d+) ran, (\\d+) up to date, (\\d+) failed\\) in [^ ]+ s -> [^\n]+\n"
-      "(surecover (batch|merge): \\d+ figures in [^ ]+ s -> [^\n]+\n)?$");
+      "(surecover (batch|merge): \\d+ figures in [^ ]+ s -> [^\n]+\n)?"
+      "(surecover (batch|merge): report \\(\\d+ figures inlined, \\d+ KB\\) and OMPL log in [^ ]+ s -> [^\n]+\n)?$");
   if (!std::regex_match(r.out, m, line)) {
     ADD_FAILURE() << "unexpected stdout: " << r.out << "\nstderr: " << r.err;
     return c;

@@ -1,6 +1,7 @@
 // Purpose: the smoke batch's index.html opened in headless Chromium (Debian package
 // `chromium`, from ci/setup): it renders (the screenshot is not blank and shows the
-// inlined figures' colours) and the page logs nothing to the console (no script errors).
+// inlined figures' colours), the page logs nothing to the console (no script errors), and
+// its tables sort when a heading is clicked.
 #include "reports/reports_test_support.h"
 
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 
 namespace surecover::testing {
 namespace {
@@ -32,17 +34,23 @@ Image read_png(const fs::path& file) {
   return img;
 }
 
+// chromium --headless with the flags of every test here and `args`; its stderr in `log`.
+int chromium(const TempDir& scratch, const std::string& args, const fs::path& log) {
+  const std::string command = "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-background-networking "
+                              "--no-first-run --user-data-dir='" + (scratch / "profile").string() +
+                              "' --enable-logging=stderr --v=0 " + args + " 2> '" + log.string() + "'";
+  return std::system(command.c_str());
+}
+
 TEST(Browser, HeadlessChromiumRendersThePageWithoutConsoleErrors) {
   ASSERT_EQ(std::system("command -v chromium > /dev/null"), 0) << "chromium is not installed: run ci/setup";
   const fs::path page = smoke_results() / "index.html";
   const TempDir scratch;
   const fs::path shot = scratch / "shot.png";
   const fs::path log = scratch / "chromium.log";
-  const std::string command = "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-background-networking "
-                              "--no-first-run --user-data-dir='" + (scratch / "profile").string() +
-                              "' --enable-logging=stderr --v=0 --hide-scrollbars --window-size=1280,2400 --screenshot='" +
-                              shot.string() + "' 'file://" + page.string() + "' > /dev/null 2> '" + log.string() + "'";
-  ASSERT_EQ(std::system(command.c_str()), 0) << slurp(log);
+  ASSERT_EQ(chromium(scratch, "--hide-scrollbars --window-size=1280,2400 --screenshot='" + shot.string() + "' 'file://" +
+                                  page.string() + "' > /dev/null", log), 0)
+      << slurp(log);
   // Chromium logs every console message of the page (console.log, errors, uncaught
   // exceptions) as "...:CONSOLE(...)": the page must log none.
   const std::string messages = slurp(log);
@@ -66,6 +74,33 @@ TEST(Browser, HeadlessChromiumRendersThePageWithoutConsoleErrors) {
   const double pixels = static_cast<double>(img.width) * img.height;
   EXPECT_GT(ink / pixels, 0.03) << ink;
   EXPECT_GT(coloured / pixels, 0.005) << coloured;
+}
+
+TEST(Browser, ClickingAHeadingSortsTheRunTable) {
+  ASSERT_EQ(std::system("command -v chromium > /dev/null"), 0) << "chromium is not installed: run ci/setup";
+  const TempDir scratch;
+  // The page with a click on the coverage_ratio heading of the run table once it loaded
+  // (after the page's own script), then the DOM as it is.
+  std::string html = slurp(smoke_results() / "index.html");
+  const std::string click =
+      "<script>document.querySelectorAll('#runs thead th')[4].click();</script>\n</body>";
+  html.replace(html.rfind("</body>"), 7, click);
+  const fs::path page = scratch / "index.html";
+  std::ofstream(page) << html;
+  const fs::path dom = scratch / "dom.html";
+  const fs::path log = scratch / "chromium.log";
+  ASSERT_EQ(chromium(scratch, "--dump-dom 'file://" + page.string() + "' > '" + dom.string() + "'", log), 0) << slurp(log);
+  const auto before = html_table(html, "runs");
+  const auto after = html_table(slurp(dom), "runs");
+  ASSERT_EQ(after.size(), before.size());
+  std::vector<double> ratios;
+  for (const auto& row : after) ratios.push_back(std::stod(row.at(4)));
+  EXPECT_TRUE(std::is_sorted(ratios.begin(), ratios.end())) << "run table not sorted by coverage ratio";
+  // The summary.csv order is by environment, not by ratio: the click changed it.
+  std::vector<double> original;
+  for (const auto& row : before) original.push_back(std::stod(row.at(4)));
+  EXPECT_FALSE(std::is_sorted(original.begin(), original.end()));
+  EXPECT_EQ(slurp(log).find("CONSOLE"), std::string::npos) << slurp(log);
 }
 
 }  // namespace

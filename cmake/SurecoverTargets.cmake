@@ -30,7 +30,7 @@ endfunction()
 
 # surecover_test(NAME SOURCES a_test.cpp ... DEPS ...): a GoogleTest binary registered with CTest.
 function(surecover_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
@@ -38,5 +38,6 @@ function(surecover_test name)
     SURECOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SURECOVER_BINARY="$<TARGET_FILE:surecover>")
   surecover_common_options(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # LABELS: CTest labels of every test of the binary (sanitizer-fast: ci/test-sanitizers --fast).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${ARG_LABELS}")
 endfunction()

@@ -14,3 +14,19 @@ surecover_common_options(render_bench)
 add_executable(import_bench import_bench.cpp)
 target_link_libraries(import_bench PRIVATE surecover_io benchmark::benchmark)
 surecover_common_options(import_bench)
+
+# planner_bench: the planner's kernels and whole plans per map (docs/PERFORMANCE.md).
+add_executable(planner_bench planner_bench.cpp)
+target_link_libraries(planner_bench PRIVATE surecover_io surecover_planner benchmark::benchmark)
+target_compile_definitions(planner_bench PRIVATE SURECOVER_MAPS_DIR="${PROJECT_SOURCE_DIR}/maps")
+surecover_common_options(planner_bench)
+
+# scaling_plot: docs/performance_scaling.{svg,png} from bench/graph_scaling.sh's CSV.
+add_executable(scaling_plot scaling_plot.cpp)
+target_link_libraries(scaling_plot PRIVATE surecover_render)
+surecover_common_options(scaling_plot)
+
+# graph_scaling: graph-construction time against node count, CSV for scaling_plot.
+add_executable(graph_scaling graph_scaling.cpp)
+target_link_libraries(graph_scaling PRIVATE surecover_io surecover_planner)
+surecover_common_options(graph_scaling)

@@ -71,6 +71,8 @@ json plan_to_json(const std::string& map_name, const Environment& environment,
   for (const Layer& l : options.layers) layers.push_back(json::array({l.length, l.max_offset}));
   json timings = json::object();
   for (const auto& [phase, seconds] : result.timings_s) timings[phase] = seconds;
+  json peak_memory = json::object();
+  for (const auto& [phase, mib] : result.peak_rss_mib) peak_memory[phase] = mib;
   return {
       {"format", kPlanFormat},
       {"map_name", map_name},
@@ -98,6 +100,7 @@ json plan_to_json(const std::string& map_name, const Environment& environment,
                       {"envelope_points_per_circle", options.envelope_points_per_circle},
                       {"reference", options.reference}}},
       {"timings_s", timings},
+      {"peak_rss_mib", peak_memory},
   };
 }
 

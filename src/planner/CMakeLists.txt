@@ -4,6 +4,7 @@ surecover_library(surecover_planner
     geometry/vec2.cpp
     geometry/polygon.cpp
     geometry/boost_geometry.cpp
+    geometry/convex_clip.cpp
     geometry/environment.cpp
     cspace/configuration_space.cpp
     cspace/ray_shooter.cpp
@@ -21,4 +22,5 @@ surecover_library(surecover_planner
     plan/reachability.cpp
     plan/forays.cpp
     plan/planner.cpp
+    plan/resource_usage.cpp
   PUBLIC_DEPS Eigen3::Eigen Boost::headers Threads::Threads)

@@ -118,6 +118,10 @@ TEST_F(PlanWriter, PlanJsonHasTheContractKeysInOrderWithTheResultsValues) {
   ASSERT_TRUE(j["timings_s"].is_object());
   EXPECT_TRUE(j["timings_s"].contains("total"));
   for (const auto& [phase, seconds] : j["timings_s"].items()) EXPECT_GE(seconds.get<double>(), 0.0) << phase;
+  // Peak memory per phase (issue 8): present for every phase, positive and monotone.
+  ASSERT_TRUE(j["peak_rss_mib"].is_object());
+  EXPECT_GT(j["peak_rss_mib"]["cspace"].get<double>(), 0.0);
+  EXPECT_LE(j["peak_rss_mib"]["cspace"].get<double>(), j["peak_rss_mib"]["envelope"].get<double>());
 }
 
 TEST_F(PlanWriter, EnvironmentWktParsesBackToTheEnvironment) {

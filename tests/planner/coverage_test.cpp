@@ -142,6 +142,36 @@ TEST(RegionUnion, MergeTreeEqualsTheAreaOfDisjointAndOverlappingParts) {
   EXPECT_NEAR(area(union_all(parts, 1)), 0.5 * 36 + 1, 1e-9);
   EXPECT_NEAR(area(union_all(parts, 2)), 0.5 * 36 + 1, 1e-9);
   EXPECT_TRUE(union_all({}, 1).empty());
+  // The Z-order sort inside union_all: reversed input, empty parts, the same area.
+  std::vector<MultiPolygon> reversed(parts.rbegin(), parts.rend());
+  reversed.insert(reversed.begin() + 5, MultiPolygon{});
+  EXPECT_NEAR(area(union_all(reversed, 2)), 0.5 * 36 + 1, 1e-9);
+  EXPECT_NEAR(area(union_all({parts[3]}, 1)), 1.0, 1e-12);  // one region: a single point of Z order
+}
+
+TEST(CoverageGrid, SkippingCoveredRowsKeepsCountsExact) {
+  // Two overlapping steps: after marking the first, the second's count must equal a
+  // brute-force count of its samples outside the first (the skip of fully covered rows
+  // must not change the count).
+  const StepRegion a{{1, 0.3}, {1.2, 0.3}, {1, 1.0}, {1.2, 1.0}, kRho};
+  const StepRegion b{{1.1, 0.35}, {1.3, 0.35}, {1.1, 1.05}, {1.3, 1.05}, kRho};
+  CoverageGrid grid({0, 0}, {4, 4}, 0.01);
+  grid.mark(a);
+  std::size_t expected = 0;
+  for (int r = 0; r < 400; ++r)
+    for (int c = 0; c < 400; ++c) {
+      const double y = (r + 0.5) * 0.01;
+      const auto sa = a.row(y), sb = b.row(y);
+      const double x = (c + 0.5) * 0.01;
+      const bool in_b = sb && x >= sb->first && x <= sb->second;
+      const bool in_a = sa && x >= sa->first && x <= sa->second;
+      if (in_b && !in_a) ++expected;
+    }
+  EXPECT_GT(expected, 0u);
+  EXPECT_EQ(grid.count_uncovered(b, ~std::size_t{0}), expected);
+  grid.mark(b);
+  EXPECT_EQ(grid.count_uncovered(a, ~std::size_t{0}), 0u);
+  EXPECT_EQ(grid.count_uncovered(b, ~std::size_t{0}), 0u);
 }
 
 TEST(Envelope, ReachIsRhoTimesOnePlusCosecant) {

@@ -33,13 +33,28 @@ bool CoverageGrid::columns(double lo, double hi, long& first, long& last) const 
   return first <= last;
 }
 
+bool CoverageGrid::row_covered(long r, long c0, long c1) const {
+  const std::uint64_t* row = bits_.data() + r * words_per_row_;
+  for (long w = c0 / 64; w <= c1 / 64; ++w) {
+    const std::uint64_t mask = word_mask(w, c0, c1);
+    if ((row[w] & mask) != mask) return false;
+  }
+  return true;
+}
+
 template <typename RowFn>
-void CoverageGrid::for_each_row(const StepRegion& region, RowFn&& fn) const {
+void CoverageGrid::for_each_row(const StepRegion& region, bool skip_covered, RowFn&& fn) const {
   const auto [lo, hi] = region.bounds();
   if (lo.x() > hi.x() || lo.y() > hi.y()) return;
   const long r0 = std::max(0L, static_cast<long>(std::ceil((lo.y() - origin_.y()) / spacing_ - 0.5)));
   const long r1 = std::min(rows_ - 1, static_cast<long>(std::floor((hi.y() - origin_.y()) / spacing_ - 0.5)));
+  // The bounding box's columns, one more on each side against rounding of row intervals.
+  long b0 = 0, b1 = 0;
+  const bool box_has_columns = columns(lo.x() - spacing_, hi.x() + spacing_, b0, b1);
   for (long r = r0; r <= r1; ++r) {
+    // A row whose samples under the bounding box are all covered has nothing to count:
+    // skipping it saves the analytic row interval (most rows, late in Algorithm 1).
+    if (skip_covered && box_has_columns && row_covered(r, b0, b1)) continue;
     const double y = origin_.y() + (static_cast<double>(r) + 0.5) * spacing_;
     const auto span = region.row(y);
     if (!span) continue;
@@ -51,7 +66,7 @@ void CoverageGrid::for_each_row(const StepRegion& region, RowFn&& fn) const {
 
 std::size_t CoverageGrid::count_uncovered(const StepRegion& region, std::size_t enough) const {
   std::size_t count = 0;
-  for_each_row(region, [&](long r, long c0, long c1) {
+  for_each_row(region, true, [&](long r, long c0, long c1) {
     const std::uint64_t* row = bits_.data() + r * words_per_row_;
     for (long w = c0 / 64; w <= c1 / 64; ++w) {
       const std::uint64_t mask = word_mask(w, c0, c1);
@@ -63,7 +78,7 @@ std::size_t CoverageGrid::count_uncovered(const StepRegion& region, std::size_t 
 }
 
 void CoverageGrid::mark(const StepRegion& region) {
-  for_each_row(region, [&](long r, long c0, long c1) {
+  for_each_row(region, false, [&](long r, long c0, long c1) {
     std::uint64_t* row = bits_.data() + r * words_per_row_;
     for (long w = c0 / 64; w <= c1 / 64; ++w) {
       const std::uint64_t mask = word_mask(w, c0, c1);

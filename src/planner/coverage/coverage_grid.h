@@ -25,7 +25,11 @@ class CoverageGrid {
  private:
   // Cell columns [first, last] whose centres lie in [lo, hi], clamped; false if none.
   bool columns(double lo, double hi, long& first, long& last) const;
-  template <typename RowFn> void for_each_row(const StepRegion& region, RowFn&& fn) const;
+  // True when every sample of row r in columns [c0, c1] is covered.
+  bool row_covered(long r, long c0, long c1) const;
+  // Calls fn(row, first column, last column) for the region's samples row by row, until fn
+  // returns false; with skip_covered, rows fully covered under the bounding box are skipped.
+  template <typename RowFn> void for_each_row(const StepRegion& region, bool skip_covered, RowFn&& fn) const;
 
   Vec2 origin_;
   double spacing_;

@@ -6,6 +6,9 @@
 #include <boost/geometry/algorithms/union.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
 #include <thread>
 
 namespace surecover {
@@ -38,11 +41,59 @@ bgx::MultiPolygon union_tree(std::vector<bgx::MultiPolygon> level, int threads) 
 
 }  // namespace detail
 
+namespace {
+
+// Interleaves the low 16 bits of x and y (Morton / Z order).
+std::uint32_t interleave(std::uint32_t x, std::uint32_t y) {
+  const auto spread = [](std::uint32_t v) {
+    v &= 0xFFFF;
+    v = (v | (v << 8)) & 0x00FF00FF;
+    v = (v | (v << 4)) & 0x0F0F0F0F;
+    v = (v | (v << 2)) & 0x33333333;
+    v = (v | (v << 1)) & 0x55555555;
+    return v;
+  };
+  return spread(x) | (spread(y) << 1);
+}
+
+// Indices of the non-empty regions in Z order of their bounding-box centres (ties by
+// index): neighbours in the merge tree then overlap, so its intermediate unions stay small.
+std::vector<std::size_t> spatial_order(const std::vector<MultiPolygon>& regions) {
+  std::vector<std::size_t> order;
+  std::vector<Vec2> centre(regions.size());
+  Vec2 lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+  for (std::size_t i = 0; i < regions.size(); ++i) {
+    if (regions[i].empty()) continue;
+    Vec2 rlo(INFINITY, INFINITY), rhi(-INFINITY, -INFINITY);
+    for (const Polygon& p : regions[i])
+      for (const Vec2& v : p.outer) { rlo = rlo.cwiseMin(v); rhi = rhi.cwiseMax(v); }
+    if (!(rlo.x() <= rhi.x())) continue;  // no outer vertex: nothing to merge
+    centre[i] = 0.5 * (rlo + rhi);
+    lo = lo.cwiseMin(centre[i]);
+    hi = hi.cwiseMax(centre[i]);
+    order.push_back(i);
+  }
+  if (order.empty()) return order;
+  const double extent = std::max({hi.x() - lo.x(), hi.y() - lo.y(), 1e-9});
+  std::vector<std::uint32_t> key(regions.size(), 0);
+  for (const std::size_t i : order) {
+    const auto cell = [&](double v, double l) {
+      return static_cast<std::uint32_t>(std::clamp((v - l) / extent * 65535.0, 0.0, 65535.0));
+    };
+    key[i] = interleave(cell(centre[i].x(), lo.x()), cell(centre[i].y(), lo.y()));
+  }
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return key[a] != key[b] ? key[a] < key[b] : a < b;
+  });
+  return order;
+}
+
+}  // namespace
+
 MultiPolygon union_all(const std::vector<MultiPolygon>& regions, int threads) {
   std::vector<bgx::MultiPolygon> level;
   level.reserve(regions.size());
-  for (const MultiPolygon& r : regions)
-    if (!r.empty()) level.push_back(bgx::to_boost(r));
+  for (const std::size_t i : spatial_order(regions)) level.push_back(bgx::to_boost(regions[i]));
   return bgx::from_boost(detail::union_tree(std::move(level), threads));
 }
 

@@ -8,8 +8,10 @@
 
 namespace surecover {
 
-// Union of all `regions`, merged pairwise level by level (deterministic for a given
-// input order). `threads` > 1 merges independent pairs of a level concurrently.
+// Union of all `regions`: sorted in Z order of their bounding-box centres (ties by index,
+// so the order depends only on the input), then merged pairwise level by level.
+// `threads` > 1 merges independent pairs of a level concurrently; the result does not
+// depend on it.
 MultiPolygon union_all(const std::vector<MultiPolygon>& regions, int threads = 1);
 
 // The paper's literal variant: one union grown region by region, in input order.

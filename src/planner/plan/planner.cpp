@@ -9,6 +9,7 @@
 #include "planner/graph/segment_graph.h"
 #include "planner/plan/forays.h"
 #include "planner/plan/reachability.h"
+#include "planner/plan/resource_usage.h"
 
 #include <algorithm>
 #include <atomic>
@@ -92,6 +93,7 @@ PlanResult plan_coverage(const Environment& environment, const PlannerOptions& o
   result.cspace_arcs = cs.arcs().size();
   result.cspace_components = cs.component_count();
   result.timings_s["cspace"] = seconds_since(t0);
+  result.peak_rss_mib["cspace"] = peak_rss_mib();
 
   t0 = Clock::now();
   const SegmentGraph graph =
@@ -99,6 +101,7 @@ PlanResult plan_coverage(const Environment& environment, const PlannerOptions& o
   result.nodes = graph.nodes().size();
   result.edges = graph.edges().size();
   result.timings_s["graph"] = seconds_since(t0);
+  result.peak_rss_mib["graph"] = peak_rss_mib();
 
   // Theorem-1 region of an edge, rebuilt on demand from the source node and landing.
   const auto step_of = [&](std::size_t e) {
@@ -186,12 +189,14 @@ PlanResult plan_coverage(const Environment& environment, const PlannerOptions& o
           std::to_string(start_nodes.size()) + " largest";
   }
   result.timings_s["start"] = seconds_since(t0);
+  result.peak_rss_mib["start"] = peak_rss_mib();
 
   // Forays from each candidate start node; keep the one covering the most.
   t0 = Clock::now();
   std::vector<int> hops;
   if (options.reference && !start_nodes.empty()) hops = floyd_warshall(graph);
   result.timings_s["all_pairs"] = seconds_since(t0);
+  result.peak_rss_mib["all_pairs"] = peak_rss_mib();
   // Forays from each candidate start node; keep the one covering the most sample points.
   t0 = Clock::now();
   std::optional<ForayPlan> best_plan;
@@ -209,6 +214,7 @@ PlanResult plan_coverage(const Environment& environment, const PlannerOptions& o
     }
   }
   result.timings_s["forays"] = seconds_since(t0);
+  result.peak_rss_mib["forays"] = peak_rss_mib();
 
   // The CCR: exact union of the inscribed Theorem-1 polygons of every crossed step, built
   // in parallel (each in its own slot: the order, and so the union, is deterministic).
@@ -235,6 +241,7 @@ PlanResult plan_coverage(const Environment& environment, const PlannerOptions& o
   result.ccr = options.reference ? union_accumulated(polygons) : union_all(polygons, options.threads);
   result.ccr_area = area(result.ccr);
   result.timings_s["union"] = seconds_since(t0);
+  result.peak_rss_mib["union"] = peak_rss_mib();
 
   // Steps, the start state and the nominal path length.
   if (result.start_node >= 0) {
@@ -269,6 +276,7 @@ PlanResult plan_coverage(const Environment& environment, const PlannerOptions& o
   result.envelope = coverage_envelope(environment, rho, theta, options.envelope_points_per_circle);
   result.envelope_area = area(result.envelope);
   result.timings_s["envelope"] = seconds_since(t0);
+  result.peak_rss_mib["envelope"] = peak_rss_mib();
   result.coverage_ratio = result.ccr_area / result.free_area;
   result.timings_s["total"] = seconds_since(t_total);
   return result;

@@ -58,6 +58,7 @@ struct PlanResult {
   std::size_t cspace_arcs = 0;
   int cspace_components = 0;
   std::map<std::string, double> timings_s;  // wall seconds per phase, and "total"
+  std::map<std::string, double> peak_rss_mib;  // process peak resident MiB at the end of each phase
 };
 
 // Plans coverage of `environment`. Throws GeometryError (empty C, start off dC) and

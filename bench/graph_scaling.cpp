@@ -1,0 +1,59 @@
+// Purpose: graph-construction time against node count (issue 8): for each map given, the
+// C-space, the nodes of Table I and the segment graph, timed (median of --repeat runs), one
+// CSV line per map: series,nodes,seconds,edges,faces,map. Feed to scaling_plot.
+//
+// Usage: graph_scaling [--theta DEG] [--threads N] [--repeat K] SERIES=MAP...
+#include "io/map_reader.h"
+#include "planner/cspace/configuration_space.h"
+#include "planner/cspace/ray_shooter.h"
+#include "planner/graph/layers.h"
+#include "planner/graph/segment_graph.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <numbers>
+#include <string>
+#include <vector>
+
+int main(int argc, char** argv) {
+  using namespace surecover;
+  double theta_deg = 1.0;
+  int threads = 1, repeat = 3;
+  std::vector<std::string> maps;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--theta" && i + 1 < argc) theta_deg = std::stod(argv[++i]);
+    else if (a == "--threads" && i + 1 < argc) threads = std::stoi(argv[++i]);
+    else if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::stoi(argv[++i]));
+    else maps.push_back(a);
+  }
+  if (maps.empty()) {
+    std::cerr << "usage: graph_scaling [--theta DEG] [--threads N] [--repeat K] SERIES=MAP...\n";
+    return 2;
+  }
+  std::cout << "series,nodes,seconds,edges,faces,map\n";
+  for (const std::string& arg : maps) {
+    const auto eq = arg.find('=');
+    const std::string series = eq == std::string::npos ? "maps" : arg.substr(0, eq);
+    const std::string path = eq == std::string::npos ? arg : arg.substr(eq + 1);
+    const Environment env = io::read_map(path).environment;
+    const ConfigurationSpace cs = ConfigurationSpace::build(env, 0.3);
+    const RayShooter rays(cs);
+    const std::vector<Node> nodes = place_layers(cs, table_one_layers());
+    std::vector<double> seconds;
+    std::size_t edges = 0;
+    for (int r = 0; r < repeat; ++r) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const SegmentGraph g = SegmentGraph::build(rays, nodes, {theta_deg * std::numbers::pi / 180.0, threads});
+      seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      edges = g.edges().size();
+    }
+    std::sort(seconds.begin(), seconds.end());
+    std::printf("%s,%zu,%.6g,%zu,%zu,%s\n", series.c_str(), nodes.size(), seconds[seconds.size() / 2], edges,
+                cs.faces().size(), path.c_str());
+    std::fflush(stdout);
+  }
+  return 0;
+}

@@ -149,6 +149,27 @@ TEST(RegionUnion, MergeTreeEqualsTheAreaOfDisjointAndOverlappingParts) {
   EXPECT_NEAR(area(union_all({parts[3]}, 1)), 1.0, 1e-12);  // one region: a single point of Z order
 }
 
+TEST(RegionUnion, NestedAndApartRegionsTakeTheShortcutsWithTheSameArea) {
+  // Merge-tree shortcuts (region_union.cpp): a convex region inside another, regions with
+  // boxes apart, a region touching another along a side (general overlay), empty regions.
+  const auto square = [](double x, double y, double side) {
+    Polygon p;
+    p.outer = {{x, y}, {x + side, y}, {x + side, y + side}, {x, y + side}};
+    return MultiPolygon{p};
+  };
+  EXPECT_NEAR(area(union_all({square(0, 0, 4), square(1, 1, 1)}, 1)), 16.0, 1e-12);
+  EXPECT_NEAR(area(union_all({square(1, 1, 1), square(0, 0, 4)}, 1)), 16.0, 1e-12);
+  EXPECT_NEAR(area(union_all({square(0, 0, 1), square(0, 0, 1)}, 1)), 1.0, 1e-12);
+  const MultiPolygon apart = union_all({square(0, 0, 1), square(5, 5, 2), MultiPolygon{}, square(0, 3, 1)}, 1);
+  EXPECT_EQ(apart.size(), 3u);
+  EXPECT_NEAR(area(apart), 6.0, 1e-12);
+  EXPECT_NEAR(area(union_all({square(0, 0, 1), square(1, 0, 1)}, 1)), 2.0, 1e-12);
+  // A non-convex container takes the general overlay: an L around a square in its notch.
+  Polygon l_shape;
+  l_shape.outer = {{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 3}, {0, 3}};
+  EXPECT_NEAR(area(union_all({MultiPolygon{l_shape}, square(1.5, 1.5, 1)}, 1)), 5.0 + 1.0, 1e-12);
+}
+
 TEST(CoverageGrid, SkippingCoveredRowsKeepsCountsExact) {
   // Two overlapping steps: after marking the first, the second's count must equal a
   // brute-force count of its samples outside the first (the skip of fully covered rows

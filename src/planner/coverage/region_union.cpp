@@ -12,6 +12,76 @@
 #include <thread>
 
 namespace surecover {
+namespace {
+
+// Twice the signed area of triangle a, b, c: > 0 when c is left of a -> b.
+double side(const bgx::Point& a, const bgx::Point& b, const bgx::Point& c) {
+  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+}
+
+// A closed counter-clockwise ring with no reflex vertex.
+bool is_convex(const bgx::Ring& r) {
+  const std::size_t n = r.size() - 1;  // closed: the first point repeats
+  if (r.size() < 4) return false;
+  for (std::size_t i = 0; i < n; ++i)
+    if (side(r[i], r[(i + 1) % n], r[(i + 2) % n]) < 0.0) return false;
+  return true;
+}
+
+// Every vertex of `inner` on the inner side of (or on) every side of the convex `outer`.
+bool inside_convex(const bgx::Ring& inner, const bgx::Ring& outer) {
+  for (std::size_t i = 0; i + 1 < outer.size(); ++i)
+    for (const bgx::Point& v : inner)
+      if (side(outer[i], outer[i + 1], v) < 0.0) return false;
+  return true;
+}
+
+bgx::Box box_of(const bgx::MultiPolygon& m) {
+  bgx::Box b(bgx::Point(INFINITY, INFINITY), bgx::Point(-INFINITY, -INFINITY));
+  for (const bgx::Polygon& p : m)
+    for (const bgx::Point& v : p.outer()) {
+      b.min_corner() = bgx::Point(std::min(b.min_corner().x(), v.x()), std::min(b.min_corner().y(), v.y()));
+      b.max_corner() = bgx::Point(std::max(b.max_corner().x(), v.x()), std::max(b.max_corner().y(), v.y()));
+    }
+  return b;
+}
+
+bool boxes_apart(const bgx::Box& a, const bgx::Box& b) {
+  return a.max_corner().x() < b.min_corner().x() || b.max_corner().x() < a.min_corner().x() ||
+         a.max_corner().y() < b.min_corner().y() || b.max_corner().y() < a.min_corner().y();
+}
+
+// a u b, with two shortcuts that skip the general overlay (most merges of the tree's lowest
+// levels): strictly apart boxes (the union is both lists), and one convex polygon inside
+// another (the union is the container; a vertex of the inner one rounded just outside can
+// only make the result smaller, never larger).
+void merge_pair(const bgx::MultiPolygon& a, const bgx::MultiPolygon& b, bgx::MultiPolygon& out) {
+  if (a.empty() || b.empty()) {
+    out = a.empty() ? b : a;
+    return;
+  }
+  if (boxes_apart(box_of(a), box_of(b))) {
+    out = a;
+    out.insert(out.end(), b.begin(), b.end());
+    return;
+  }
+  if (a.size() == 1 && b.size() == 1 && a[0].inners().empty() && b[0].inners().empty()) {
+    const bgx::Ring& ra = a[0].outer();
+    const bgx::Ring& rb = b[0].outer();
+    if (is_convex(rb) && inside_convex(ra, rb)) {
+      out = b;
+      return;
+    }
+    if (is_convex(ra) && inside_convex(rb, ra)) {
+      out = a;
+      return;
+    }
+  }
+  boost::geometry::union_(a, b, out);
+}
+
+}  // namespace
+
 namespace detail {
 
 bgx::MultiPolygon union_tree(std::vector<bgx::MultiPolygon> level, int threads) {
@@ -19,7 +89,7 @@ bgx::MultiPolygon union_tree(std::vector<bgx::MultiPolygon> level, int threads) 
   while (level.size() > 1) {
     std::vector<bgx::MultiPolygon> next((level.size() + 1) / 2);
     const auto merge = [&](std::size_t k) {
-      if (2 * k + 1 < level.size()) boost::geometry::union_(level[2 * k], level[2 * k + 1], next[k]);
+      if (2 * k + 1 < level.size()) merge_pair(level[2 * k], level[2 * k + 1], next[k]);
       else next[k] = std::move(level[2 * k]);
     };
     const std::size_t pairs = next.size();

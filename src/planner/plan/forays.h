@@ -23,8 +23,10 @@ using EdgeRegion = std::function<StepRegion(std::size_t edge)>;
 // Considers edges in index order. An edge qualifies when its source is reachable from
 // `start`, its target reaches `start`, it was not already crossed, and its region adds
 // coverage (tracker's test). For each, appends start -> source, the edge, target -> start
-// and adds the regions of all newly crossed edges to `tracker`.
+// and adds the regions of all newly crossed edges to `tracker`. `threads` > 1 runs the
+// coverage tests of blocks of edges ahead concurrently (region_of must then be safe to call
+// from several threads); the plan does not depend on it.
 ForayPlan plan_forays(const SegmentGraph& graph, const Reachability& reach,
-                      const EdgeRegion& region_of, CoverageTracker& tracker);
+                      const EdgeRegion& region_of, CoverageTracker& tracker, int threads = 1);
 
 }  // namespace surecover

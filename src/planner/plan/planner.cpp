@@ -206,7 +206,7 @@ PlanResult plan_coverage(const Environment& environment, const PlannerOptions& o
                                                  : Reachability::by_search(graph, s);
     CoverageTracker tracker = new_tracker();
     if (first_step) tracker.add({start_state->p, start_state->q, first_step->p, first_step->q, rho});
-    ForayPlan plan = plan_forays(graph, reach, step_of, tracker);
+    ForayPlan plan = plan_forays(graph, reach, step_of, tracker, options.threads);
     if (!best_plan || tracker.covered_samples() > best_samples) {
       best_samples = tracker.covered_samples();
       best_plan = std::move(plan);

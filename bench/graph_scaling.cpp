@@ -1,6 +1,8 @@
 // Purpose: graph-construction time against node count (issue 8): for each map given, the
 // C-space, the nodes of Table I and the segment graph, timed (median of --repeat runs), one
-// CSV line per map: series,nodes,seconds,edges,faces,map. Feed to scaling_plot.
+// CSV line per map: series,nodes,seconds,edges,faces,wall_seconds,map, where seconds is the
+// process CPU time (steadier than wall time on a shared machine; equal to it with one
+// thread on an idle one). Feed to scaling_plot.
 //
 // Usage: graph_scaling [--theta DEG] [--threads N] [--repeat K] SERIES=MAP...
 #include "io/map_reader.h"
@@ -12,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <numbers>
 #include <string>
@@ -33,7 +36,7 @@ int main(int argc, char** argv) {
     std::cerr << "usage: graph_scaling [--theta DEG] [--threads N] [--repeat K] SERIES=MAP...\n";
     return 2;
   }
-  std::cout << "series,nodes,seconds,edges,faces,map\n";
+  std::cout << "series,nodes,seconds,edges,faces,wall_seconds,map\n";
   for (const std::string& arg : maps) {
     const auto eq = arg.find('=');
     const std::string series = eq == std::string::npos ? "maps" : arg.substr(0, eq);
@@ -42,17 +45,20 @@ int main(int argc, char** argv) {
     const ConfigurationSpace cs = ConfigurationSpace::build(env, 0.3);
     const RayShooter rays(cs);
     const std::vector<Node> nodes = place_layers(cs, table_one_layers());
-    std::vector<double> seconds;
+    std::vector<double> seconds, wall;
     std::size_t edges = 0;
     for (int r = 0; r < repeat; ++r) {
       const auto t0 = std::chrono::steady_clock::now();
+      const std::clock_t c0 = std::clock();
       const SegmentGraph g = SegmentGraph::build(rays, nodes, {theta_deg * std::numbers::pi / 180.0, threads});
-      seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      seconds.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
+      wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       edges = g.edges().size();
     }
     std::sort(seconds.begin(), seconds.end());
-    std::printf("%s,%zu,%.6g,%zu,%zu,%s\n", series.c_str(), nodes.size(), seconds[seconds.size() / 2], edges,
-                cs.faces().size(), path.c_str());
+    std::sort(wall.begin(), wall.end());
+    std::printf("%s,%zu,%.6g,%zu,%zu,%.6g,%s\n", series.c_str(), nodes.size(), seconds[seconds.size() / 2], edges,
+                cs.faces().size(), wall[wall.size() / 2], path.c_str());
     std::fflush(stdout);
   }
   return 0;

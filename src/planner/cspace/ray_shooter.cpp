@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <iterator>
+#include <numbers>
 #include <vector>
 
 namespace surecover {
@@ -134,15 +135,31 @@ RayShooter::RayShooter(const ConfigurationSpace& cspace)
                        -static_cast<int>(i) - 1);
   }
   index_->faces = faces.size();
+  const Environment& env = cspace.environment();
+  // Hits are accepted up to `tol` behind the origin and 1e-9 of a face's length (or radian
+  // of an arc) beyond its ends: boxes inflated by more than both keep every such hit in the
+  // cells the walk visits and in the box its candidate test asks for.
+  index_->margin = 16.0 * cspace.tolerance() + 1e-9 * env.scale();
   std::vector<int> codes;
   for (const IndexedBox& b : boxes) {
     index_->boxes.push_back(b.first);
     codes.push_back(b.second);
   }
-  const Environment& env = cspace.environment();
-  // Hits are accepted up to `tol` behind the origin and 1e-9 of a face's length beyond its
-  // ends: boxes inflated by more than both keep every such hit in the cells the walk visits.
-  index_->margin = 16.0 * cspace.tolerance() + 1e-9 * env.scale();
+  // An arc's own box (its ends and the axis extremes it sweeps), inflated, instead of its
+  // circle's: a ray can only hit the arc inside it, and most rays near a rounded corner
+  // pass its circle without touching the arc.
+  for (std::size_t i = 0; i < arcs.size(); ++i) {
+    const Arc& a = arcs[i];
+    Vec2 lo = a.first().cwiseMin(a.last()), hi = a.first().cwiseMax(a.last());
+    for (int k = 0; k < 4; ++k) {
+      const double angle = k * std::numbers::pi / 2;
+      if (!a.contains_angle(angle, 0.0)) continue;
+      lo = lo.cwiseMin(a.point_at(angle));
+      hi = hi.cwiseMax(a.point_at(angle));
+    }
+    const Vec2 m(index_->margin, index_->margin);
+    index_->boxes[faces.size() + i] = bgx::Box(bgx::to_point(lo - m), bgx::to_point(hi + m));
+  }
   index_->grid = build_grid(index_->boxes, codes, index_->margin);
   index_->tree = BoxTree(boxes.begin(), boxes.end());
   index_->reach = 4.0 * (env.max_corner() - env.min_corner()).norm() + 1.0;
@@ -189,6 +206,7 @@ std::optional<RayHit> RayShooter::shoot(const Vec2& origin, double angle) const 
       if (disc < 0.0) return;
       t = -b - std::sqrt(disc);             // entry point
       if (t < -tol || !(b < 0.0)) return;   // must be moving towards the centre
+      if (std::max(t, 0.0) > least + tie) return;  // cannot be chosen: skip the angle test
       const Vec2 p = origin + std::max(t, 0.0) * d;
       if (!a.contains_angle(angle_of(p - a.centre), param_slack)) return;
     }

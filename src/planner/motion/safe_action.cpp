@@ -116,12 +116,13 @@ std::optional<Transition> next_possible_states(const RayShooter& rays, const Sta
       direction(hi_heading).dot(from.inward) <= kMinSine)
     return std::nullopt;
 
+  // The second ray only when the first lands on a face it could share (most unsafe actions
+  // toward an occluded target end here, at one ray instead of two).
   const auto hit_p = rays.shoot(from.q, lo_heading);
+  if (!hit_p || !hit_p->primitive.is_face() || hit_p->primitive.index == from.face) return std::nullopt;
   const auto hit_q = rays.shoot(from.p, hi_heading);
-  if (!hit_p || !hit_q) return std::nullopt;
-  if (!hit_p->primitive.is_face() || !(hit_p->primitive == hit_q->primitive)) return std::nullopt;
+  if (!hit_q || !(hit_p->primitive == hit_q->primitive)) return std::nullopt;
   const int face = hit_p->primitive.index;
-  if (face == from.face) return std::nullopt;
 
   const ConfigurationSpace& cs = rays.cspace();
   const Face& g = cs.faces()[static_cast<std::size_t>(face)];

@@ -20,7 +20,7 @@ surecover_library(surecover_render
     palette.cpp font.cpp marker.cpp dash.cpp stroke_geometry.cpp png_writer.cpp
     cairo_canvas.cpp cell_fill.cpp osmesa_canvas.cpp
     figure.cpp figure_writer.cpp map_transform.cpp nice_numbers.cpp legend.cpp scale_bar.cpp
-    result_set.cpp heat_map.cpp coverage_chart.cpp render_result_dir.cpp
+    result_set.cpp heat_map.cpp coverage_chart.cpp line_chart.cpp render_result_dir.cpp
   PUBLIC_DEPS surecover_io
   # OSMesa first and alone: it carries the GL entry points; a libGL before it would take
   # every GL call and do nothing with it.

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 #include <random>
 
@@ -39,6 +40,33 @@ TEST(RayShooter, SquareRoomHitsTheOppositeFace) {
   const auto along = rays.shoot({2.0, 0.3}, 0.0);
   ASSERT_TRUE(along);
   EXPECT_NEAR(along->point.x(), 3.7, 1e-12);
+}
+
+TEST(RayShooter, TieAtASharedCornerGoesToTheLowerFaceAndOutsideRaysMayMiss) {
+  // C of the 4 m square room is [0.3, 3.7]^2: a ray from its centre through a corner
+  // meets both faces there at the same distance; the lower face index wins (the grid walk
+  // visits primitives in no particular order, the choice must not depend on it).
+  const Environment env = io::read_map(testing::repo_path("maps/small/square.yaml")).environment;
+  const ConfigurationSpace cs = ConfigurationSpace::build(env, 0.3);
+  const RayShooter rays(cs);
+  for (const double angle : {0.25, 0.75, -0.25, -0.75}) {
+    const auto hit = rays.shoot({2.0, 2.0}, angle * std::numbers::pi);
+    ASSERT_TRUE(hit) << angle;
+    EXPECT_NEAR(hit->distance, 1.7 * std::sqrt(2.0), 1e-9) << angle;
+    ASSERT_TRUE(hit->primitive.is_face());
+    int lowest = -1;  // the lowest index among faces ending within 1e-9 of the hit
+    for (std::size_t i = 0; i < cs.faces().size() && lowest < 0; ++i) {
+      const Face& f = cs.faces()[i];
+      if ((f.a - hit->point).norm() < 1e-9 || (f.b - hit->point).norm() < 1e-9) lowest = static_cast<int>(i);
+    }
+    EXPECT_EQ(hit->primitive.index, lowest) << angle;
+  }
+  // From outside C and pointing away from it: nothing is hit (the walk starts nowhere).
+  EXPECT_FALSE(rays.shoot({-10.0, 2.0}, std::numbers::pi));
+  // From outside, pointing at it: the first outward crossing is on the far side.
+  const auto through = rays.shoot({-10.0, 2.0}, 0.0);
+  ASSERT_TRUE(through);
+  EXPECT_NEAR(through->point.x(), 3.7, 1e-9);
 }
 
 TEST(RayShooter, ReflexCornerIsHitOnItsArc) {

@@ -133,24 +133,29 @@ inline std::vector<std::string> entries_below(const std::filesystem::path& dir) 
   return names;
 }
 
-// `json_text` without its top-level "timings_s" object (as written by nlohmann's dump with
-// indentation: the key, its object up to the matching brace, and the comma before it).
-// Fails the test when there is no such object.
-inline std::string without_timings(const std::string& json_text) {
-  const std::string key = "\"timings_s\": {";
+// `json_text` without its top-level "timings_s" object and, when present, its
+// "peak_rss_mib" object (the measurements that change between identical runs; as written
+// by nlohmann's dump with indentation: the key, its object up to the matching brace, and
+// the comma before it). Fails the test when there is no "timings_s" object.
+inline std::string without_object(const std::string& json_text, const std::string& name, bool required) {
+  const std::string key = "\"" + name + "\": {";
   const std::size_t at = json_text.find(key);
   if (at == std::string::npos) {
-    ADD_FAILURE() << "no \"timings_s\" object";
+    if (required) ADD_FAILURE() << "no \"" << name << "\" object";
     return json_text;
   }
   std::size_t end = json_text.find('}', at);
   if (end == std::string::npos) {
-    ADD_FAILURE() << "unterminated \"timings_s\" object";
+    ADD_FAILURE() << "unterminated \"" << name << "\" object";
     return json_text;
   }
   std::size_t begin = json_text.rfind(',', at);
   if (begin == std::string::npos) begin = at;
   return json_text.substr(0, begin) + json_text.substr(end + 1);
+}
+
+inline std::string without_timings(const std::string& json_text) {
+  return without_object(without_object(json_text, "timings_s", true), "peak_rss_mib", false);
 }
 
 // stat() of a file: inode and modification time, to see whether it was rewritten.

@@ -1,16 +1,18 @@
 // Purpose: Sutherland-Hodgman clipping of a convex ring by the half-planes of another.
 #include "planner/geometry/convex_clip.h"
 
+#include <algorithm>
 #include <cstddef>
 
 namespace surecover {
 namespace {
 
-// Keeps the part of `in` with cross(e, x - a) >= 0, into `out`.
-void clip_half_plane(const Ring& in, const Vec2& a, const Vec2& e, Ring& out) {
-  out.clear();
+// Keeps the part of `in` with cross(e, x - a) >= 0, into `out`; false (and `out`
+// untouched) when every vertex is kept, so the ring is unchanged.
+bool clip_half_plane(const Ring& in, const Vec2& a, const Vec2& e, Ring& out) {
   const std::size_t n = in.size();
-  if (n == 0) return;
+  if (std::all_of(in.begin(), in.end(), [&](const Vec2& x) { return cross(e, x - a) >= 0.0; })) return false;
+  out.clear();
   double s_prev = cross(e, in[n - 1] - a);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2& prev = in[i == 0 ? n - 1 : i - 1];
@@ -23,6 +25,7 @@ void clip_half_plane(const Ring& in, const Vec2& a, const Vec2& e, Ring& out) {
     if (s >= 0.0) out.push_back(cur);
     s_prev = s;
   }
+  return true;
 }
 
 }  // namespace
@@ -42,6 +45,7 @@ Ring clip_convex(const Ring& subject, const Ring& clip, double merge) {
   };
   Vec2 lo, hi;
   if (!current.empty()) box_of(current, lo, hi);
+  int cuts = 0;
   for (std::size_t k = 0; k < m && current.size() >= 3; ++k) {
     const Vec2& a = clip[k];
     const Vec2 e = clip[(k + 1) % m] - a;
@@ -50,9 +54,11 @@ Ring clip_convex(const Ring& subject, const Ring& clip, double merge) {
         cross(e, Vec2(hi.x(), lo.y()) - a) >= 0.0 && cross(e, Vec2(lo.x(), hi.y()) - a) >= 0.0 &&
         cross(e, Vec2(hi.x(), hi.y()) - a) >= 0.0)
       continue;
-    clip_half_plane(current, a, e, next);
+    if (!clip_half_plane(current, a, e, next)) continue;
     current.swap(next);
-    if (!current.empty()) box_of(current, lo, hi);
+    // The box only shrinks: an old, larger one still proves a side keeps everything, so it
+    // is refreshed every few cuts rather than after each.
+    if (++cuts % 8 == 0 && !current.empty()) box_of(current, lo, hi);
   }
   // Drop vertices that repeat their predecessor (a vertex on a clip line appears twice).
   Ring out;

@@ -224,12 +224,18 @@ PlanResult plan_coverage(const Environment& environment, const PlannerOptions& o
   if (best_plan)
     for (const std::size_t e : best_plan->crossed) crossed.push_back({step_of(e), static_cast<int>(e)});
   std::vector<MultiPolygon> polygons(crossed.size());
+  // The polygons are built with radius rho - margin: the union (Boost.Geometry 1.74 decides
+  // its turns on coordinates rescaled to integers) and the convex clip (one rounding per
+  // new vertex) may each move a boundary outward by about 1e-7 x the map's size; a margin
+  // ten times that keeps the CCR inside the true union whatever they do.
+  const double margin = kRegionMarginPerSize * environment.scale();
+  const double region_rho = rho - margin;
   {
     std::atomic<std::size_t> next{0};
     const auto work = [&] {
       for (std::size_t i = next++; i < crossed.size(); i = next++) {
         const StepRegion& r = crossed[i].first;
-        polygons[i] = certainly_covered(r.p, r.q, r.p2, r.q2, rho, options.points_per_circle);
+        polygons[i] = certainly_covered(r.p, r.q, r.p2, r.q2, region_rho, options.points_per_circle);
       }
     };
     std::vector<std::thread> pool;

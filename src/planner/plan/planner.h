@@ -36,6 +36,11 @@ struct PlanStep {
   Vec2 to_p, to_q;      // possible states after the step
 };
 
+// The certainly covered region is the union of Theorem-1 polygons built with radius
+// rho - kRegionMarginPerSize x (the map's bounding-box size): a conservative margin against
+// the rounding of the polygon clip and union (planner.cpp). 1e-6: 30 um on a 30 m map.
+inline constexpr double kRegionMarginPerSize = 1e-6;
+
 struct PlanResult {
   Vec2 start;                  // known start state, on dC
   int start_node = -1;         // graph node the forays start from (-1: none)

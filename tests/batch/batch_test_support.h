@@ -3,6 +3,8 @@
 // directories file by file.
 #pragma once
 
+#include "support/repo_path.h"
+
 #include "io/temp_dir.h"
 
 #include <gtest/gtest.h>
@@ -25,10 +27,6 @@
 extern char** environ;
 
 namespace surecover::testing {
-
-inline std::string repo_path(const std::string& relative) {
-  return std::string(SURECOVER_SOURCE_DIR) + "/" + relative;
-}
 
 struct Outcome {
   int exit_code = -1;  // -1: killed by a signal

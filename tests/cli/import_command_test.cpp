@@ -2,6 +2,7 @@
 // format convert to WKT and YAML that read back to the same W, the summary names grid size,
 // components, holes and areas; bad input exits 2 with one line on stderr and writes
 // nothing; `surecover plan` accepts the new formats (--cell-size for Moving AI).
+#include "batch/batch_test_support.h"
 #include "io/map_reader.h"
 #include "io/temp_dir.h"
 #include "support/claimed_plan.h"
@@ -21,42 +22,14 @@ namespace {
 namespace fs = std::filesystem;
 using testing::TempDir;
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using testing::Outcome;
 
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
+// Runs build/surecover with `args`, capturing stdout and stderr in files of `scratch`.
 Outcome run(const std::vector<std::string>& args, const TempDir& scratch) {
-  std::string command = quote(SURECOVER_BINARY);
-  // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on " " + std::string.
-  for (const std::string& a : args) {
-    command += ' ';
-    command += quote(a);
-  }
-  const fs::path out = scratch / "stdout.txt";
-  const fs::path err = scratch / "stderr.txt";
-  command += " >";
-  command += quote(out.string());
-  command += " 2>";
-  command += quote(err.string());
-  const int status = std::system(command.c_str());
-  Outcome r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = testing::slurp(out);
-  r.err = testing::slurp(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
+  return testing::run_surecover(args, scratch.path());
 }
 
-std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
+std::size_t lines(const std::string& s) { return testing::line_count(s); }
 
 bool contains(const std::string& s, const std::string& word) { return s.find(word) != std::string::npos; }
 

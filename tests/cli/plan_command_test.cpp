@@ -1,6 +1,7 @@
 // Purpose: `surecover plan` end to end, run as a subprocess: a good map writes the four
 // output files and exits 0; every bad input exits 2 with one line on stderr naming the
 // culprit and leaves no output behind; results on two small maps match tests/golden/.
+#include "batch/batch_test_support.h"
 #include "io/temp_dir.h"
 #include "io/wkt.h"
 #include "support/claimed_plan.h"
@@ -31,42 +32,13 @@ using testing::TempDir;
 
 const std::set<std::string> kOutputs = {"plan.json", "ccr.wkt", "ccr.geojson", "envelope.wkt"};
 
-std::string quote(const std::string& s) {
-  std::string out = "'";
-  for (const char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-struct Outcome {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using testing::line_count;
+using testing::Outcome;
 
 // Runs build/surecover with `args`, capturing stdout and stderr in files of `scratch`.
 Outcome run_surecover(const std::vector<std::string>& args, const TempDir& scratch) {
-  std::string command = quote(SURECOVER_BINARY);
-  for (const std::string& a : args) {
-    command += ' ';
-    command += quote(a);
-  }
-  const fs::path out = scratch / "stdout.txt";
-  const fs::path err = scratch / "stderr.txt";
-  command += " >";
-  command += quote(out.string());
-  command += " 2>";
-  command += quote(err.string());
-  const int status = std::system(command.c_str());
-  Outcome r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = testing::slurp(out);
-  r.err = testing::slurp(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
+  return testing::run_surecover(args, scratch.path());
 }
-
-std::size_t line_count(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
 
 // Exit 2, exactly one line on stderr, containing every one of `words`, nothing on stdout.
 void expect_bad_input(const Outcome& r, const std::vector<std::string>& words) {

@@ -2,6 +2,8 @@
 // and load maps from the repository's maps/ folder.
 #pragma once
 
+#include "support/repo_path.h"
+
 #include "planner/plan/planner.h"
 #include "sim/plan_validator.h"
 
@@ -34,10 +36,6 @@ inline sim::ClaimedPlan claimed_plan(const Environment& env, const PlannerOption
     plan.region.push_back(std::move(r));
   }
   return plan;
-}
-
-inline std::string repo_path(const std::string& relative) {
-  return std::string(SURECOVER_SOURCE_DIR) + "/" + relative;
 }
 
 }  // namespace surecover::testing

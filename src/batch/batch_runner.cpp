@@ -168,11 +168,17 @@ fs::path temporary_dir(const fs::path& final_dir) {
 // top-level files (".summary.csv.tmp.PID.N" from io::write_file_atomically).
 void remove_stale_temporaries(const fs::path& out) {
   std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(out, ec)) {
-    const std::string name = entry.path().filename().string();
-    for (const char* file : {".summary.csv.tmp.", ".timings.csv.tmp.", ".manifest.json.tmp.", "..writable.tmp."})
-      if (name.rfind(file, 0) == 0 && entry.is_regular_file()) fs::remove(entry.path(), ec);
-  }
+  // io::write_file_atomically's temporaries (".NAME.tmp.PID.N") of the tables, manifest,
+  // report (index.html, ompl.log) and, in figures/, of the figures.
+  const auto remove_file_temporaries = [&ec](const fs::path& dir) {
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      const std::string name = entry.path().filename().string();
+      if (name.size() > 1 && name[0] == '.' && name.find(".tmp.") != std::string::npos && entry.is_regular_file(ec))
+        fs::remove(entry.path(), ec);
+    }
+  };
+  remove_file_temporaries(out);
+  if (fs::is_directory(out / "figures", ec)) remove_file_temporaries(out / "figures");
   const fs::path runs = out / "runs";
   if (!fs::is_directory(runs, ec)) return;
   for (const auto& env : fs::directory_iterator(runs, ec)) {

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <fstream>
 #include <map>
+#include <random>
 #include <regex>
 #include <set>
 #include <string>
@@ -420,6 +421,48 @@ TEST_F(BatchCommand, MergeOfDifferentConfigsIsRefused) {
                    "surecover merge: error: " + (dir_ / "rb").string(), {"different config"});
   expect_bad_input(surecover({"merge", (dir_ / "ra").string(), (dir_ / "nowhere").string(), "--out", merged}),
                    "surecover merge: error: " + (dir_ / "nowhere").string());
+}
+
+// ---------------------------------------------------------------------------------------
+// SIGKILL at moments drawn (with a fixed seed) over the length of an uninterrupted run,
+// the tables, figures and report at its end included, then --resume: the same tables, the
+// same figure files and report, no temporaries.
+
+TEST_F(BatchCommand, KilledAtRandomMomentsResumesToTheUninterruptedResult) {
+  const fs::path config =
+      dir_.write("sweep.yaml", config_text("moments", {{"square", kSquare}, {"l_shape", kLShape}}, "[2.0, 3.0, 4.0]"));
+  const fs::path whole = dir_ / "whole";
+  const auto t0 = std::chrono::steady_clock::now();
+  Outcome r = surecover({"batch", config.string(), "--out", whole.string(), "--jobs", "2"});
+  const double length_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::mt19937 random(20261213);
+  std::uniform_real_distribution<double> moment(0.02, 1.0);
+  // Three random moments, and one late enough to fall in the figures or the report.
+  std::vector<double> fractions = {moment(random), moment(random), moment(random), 0.93};
+  for (std::size_t k = 0; k < fractions.size(); ++k) {
+    const double at_s = fractions[k] * length_s;
+    SCOPED_TRACE("killed at " + std::to_string(at_s) + " s of " + std::to_string(length_s) + " s");
+    const fs::path out = dir_ / ("killed_" + std::to_string(k));
+    testing::Child child({"batch", config.string(), "--out", out.string(), "--jobs", "2"}, dir_ / "child.out",
+                         dir_ / "child.err");
+    std::this_thread::sleep_for(std::chrono::duration<double>(at_s));
+    child.kill(SIGKILL);
+    child.wait();  // killed, or finished just before: both must resume to the same result
+    expect_complete_runs(out);
+    // Temporaries as a kill while writing the report or a figure leaves them.
+    fs::create_directories(out / "figures");
+    dir_.write(fs::relative(out / ".index.html.tmp.1.0", dir_.path()).string(), "<html");
+    dir_.write(fs::relative(out / "figures/.heatmap_square.png.tmp.1.0", dir_.path()).string(), "PNG");
+    r = surecover({"batch", config.string(), "--out", out.string(), "--jobs", "2", "--resume"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(slurp(out / "summary.csv") == slurp(whole / "summary.csv"));
+    EXPECT_EQ(dir_.entries(out / "figures"), dir_.entries(whole / "figures"));
+    EXPECT_TRUE(fs::is_regular_file(out / "index.html"));
+    EXPECT_TRUE(fs::is_regular_file(out / "ompl.log"));
+    expect_no_temporaries(out);
+    expect_complete_runs(out);
+  }
 }
 
 // ---------------------------------------------------------------------------------------

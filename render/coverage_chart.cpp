@@ -1,6 +1,7 @@
 // Purpose: layout and drawing of the coverage-ratio chart.
 #include "render/coverage_chart.h"
 
+#include "render/chart_style.h"
 #include "render/font.h"
 #include "render/marker.h"
 #include "render/nice_numbers.h"
@@ -14,13 +15,7 @@
 namespace surecover::render {
 namespace {
 
-constexpr std::array<MarkerShape, 5> kShapes = {MarkerShape::kCircle, MarkerShape::kSquare, MarkerShape::kTriangle,
-                                                MarkerShape::kDiamond, MarkerShape::kInvertedTriangle};
-constexpr double kMargin = 1.0;  // proportions of em
-constexpr double kTitleSize = 1.2;
-constexpr double kTick = 0.9;    // tick label size
-constexpr double kLineWidth = 0.13;
-constexpr double kMarkerSize = 0.7;
+using namespace chart_style;  // marker shapes and sizes shared by the charts
 
 }  // namespace
 

@@ -2,6 +2,7 @@
 #include "render/line_chart.h"
 
 #include "render/dash.h"
+#include "render/chart_style.h"
 #include "render/font.h"
 #include "render/marker.h"
 #include "render/palette.h"
@@ -14,13 +15,7 @@
 namespace surecover::render {
 namespace {
 
-constexpr std::array<MarkerShape, 5> kShapes = {MarkerShape::kCircle, MarkerShape::kSquare, MarkerShape::kTriangle,
-                                                MarkerShape::kDiamond, MarkerShape::kInvertedTriangle};
-constexpr double kMargin = 1.0;  // proportions of em
-constexpr double kTitleSize = 1.2;
-constexpr double kTick = 0.9;
-constexpr double kLineWidth = 0.13;
-constexpr double kMarkerSize = 0.7;
+using namespace chart_style;  // marker shapes and sizes shared by the charts
 
 // "0.01", "1", "1000", "1e+06": the label of decade 10^k.
 std::string decade_label(int k) {

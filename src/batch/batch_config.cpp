@@ -271,12 +271,14 @@ BatchConfig parse_batch_config(const std::string& text, const std::filesystem::p
     if (Reader::given(e["cell_size"])) spec.grid.cell_size = r.number(e["cell_size"], where + ".cell_size");
     if (Reader::given(e["simplify"])) spec.grid.simplify = r.number(e["simplify"], where + ".simplify");
     if (Reader::given(e["component"])) spec.grid.component = r.string(e["component"], where + ".component");
-    if (const io::GridMapOptionsOrError checked = io::map_read_options(spec.grid, spec.radius); checked.error) {
-      const char* key = checked.error->setting == io::GridSetting::kCellSize  ? "cell_size"
-                        : checked.error->setting == io::GridSetting::kSimplify ? "simplify"
-                                                                               : "component";
+    try {
+      io::map_read_options(spec.grid, spec.radius);  // checked now, used when the map is read
+    } catch (const io::GridSettingError& error) {
+      const char* key = error.setting == io::GridSetting::kCellSize  ? "cell_size"
+                        : error.setting == io::GridSetting::kSimplify ? "simplify"
+                                                                      : "component";
       const YAML::Node n = e[key];
-      r.fail(Reader::given(n) ? n : e, where + "." + key, checked.error->message);
+      r.fail(Reader::given(n) ? n : e, where + "." + key, error.what());
     }
     config.environments.push_back(std::move(spec));
   }

@@ -69,7 +69,7 @@ LoadedMap load_map(const EnvironmentSpec& spec) {
   try {
     loaded.sha256 = sha256_hex(io::read_file(spec.map));
     // Checked when the config was read.
-    const io::MapReadOptions options = *io::map_read_options(spec.grid, spec.radius).options;
+    const io::MapReadOptions options = io::map_read_options(spec.grid, spec.radius);
     io::ImportedMap imported = io::import_map(spec.map, options);
     for (const fs::path& source : imported.sources) {
       std::error_code ec;

@@ -18,14 +18,14 @@ void add_map_options(CLI::App* cmd, io::GridMapSettings& settings) {
 }
 
 io::MapReadOptions checked_map_options(const io::GridMapSettings& settings, double radius) {
-  const io::GridMapOptionsOrError result = io::map_read_options(settings, radius);
-  if (result.error) {
-    const char* option = result.error->setting == io::GridSetting::kCellSize  ? "--cell-size"
-                         : result.error->setting == io::GridSetting::kSimplify ? "--simplify"
-                                                                               : "--component";
-    throw io::InputError(std::string(option) + ": " + result.error->message);
+  try {
+    return io::map_read_options(settings, radius);
+  } catch (const io::GridSettingError& e) {
+    const char* option = e.setting == io::GridSetting::kCellSize  ? "--cell-size"
+                         : e.setting == io::GridSetting::kSimplify ? "--simplify"
+                                                                   : "--component";
+    throw io::InputError(std::string(option) + ": " + e.what());
   }
-  return *result.options;
 }
 
 }  // namespace surecover::cli

@@ -9,21 +9,19 @@
 
 namespace surecover::io {
 
-GridMapOptionsOrError map_read_options(const GridMapSettings& settings, double radius) {
-  const auto fail = [](GridSetting s, std::string message) {
-    return GridMapOptionsOrError{std::nullopt, GridSettingError{s, std::move(message)}};
-  };
+MapReadOptions map_read_options(const GridMapSettings& settings, double radius) {
+  const auto fail = [](GridSetting s, const std::string& message) { throw GridSettingError(s, message); };
   MapReadOptions options;
   if (settings.cell_size) {
     if (!(*settings.cell_size > 0.0) || !std::isfinite(*settings.cell_size))
-      return fail(GridSetting::kCellSize, "must be a positive number of metres, got " + format_double(*settings.cell_size));
+      fail(GridSetting::kCellSize, "must be a positive number of metres, got " + format_double(*settings.cell_size));
     options.cell_size = settings.cell_size;
   }
   const double simplify = settings.simplify ? *settings.simplify : std::min(GridImportOptions{}.simplify, radius / 2.0);
   if (!(simplify >= 0.0) || !std::isfinite(simplify))
-    return fail(GridSetting::kSimplify, "must be a non-negative number of metres, got " + format_double(simplify));
+    fail(GridSetting::kSimplify, "must be a non-negative number of metres, got " + format_double(simplify));
   if (simplify >= radius)
-    return fail(GridSetting::kSimplify, "must be smaller than the robot radius (" + format_double(radius) +
+    fail(GridSetting::kSimplify, "must be smaller than the robot radius (" + format_double(radius) +
                                             " m), got " + format_double(simplify));
   options.grid.simplify = simplify;
   options.grid.robot_radius = radius;
@@ -33,12 +31,12 @@ GridMapOptionsOrError map_read_options(const GridMapSettings& settings, double r
     double x = 0, y = 0;
     char comma = 0;
     if (!(in >> x >> comma >> y) || comma != ',' || !(in >> std::ws).eof() || !std::isfinite(x) || !std::isfinite(y))
-      return fail(GridSetting::kComponent, "expected containing:X,Y in metres, got '" + settings.component + "'");
+      fail(GridSetting::kComponent, "expected containing:X,Y in metres, got '" + settings.component + "'");
     options.grid.containing = Vec2(x, y);
   } else if (settings.component != "largest") {
-    return fail(GridSetting::kComponent, "expected largest or containing:X,Y, got '" + settings.component + "'");
+    fail(GridSetting::kComponent, "expected largest or containing:X,Y, got '" + settings.component + "'");
   }
-  return {options, std::nullopt};
+  return options;
 }
 
 }  // namespace surecover::io

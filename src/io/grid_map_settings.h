@@ -6,6 +6,7 @@
 #include "io/map_reader.h"
 
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 namespace surecover::io {
@@ -20,18 +21,17 @@ struct GridMapSettings {
 // environments[2].cell_size).
 enum class GridSetting { kCellSize, kSimplify, kComponent };
 
-struct GridSettingError {
+// A problem with one setting: what() is the problem alone (e.g. "must be a positive number
+// of metres, got -1"), `setting` says which, for the caller to name.
+class GridSettingError : public std::invalid_argument {
+ public:
+  GridSettingError(GridSetting which, const std::string& message) : std::invalid_argument(message), setting(which) {}
   GridSetting setting;
-  std::string message;  // e.g. "must be a positive number of metres, got -1"
 };
 
-// The reader's options for a robot of `radius` metres, or the first problem found: a
-// cell size that is not a positive finite number, a tolerance that is negative, not finite
-// or not smaller than the radius, a component that is neither form.
-struct GridMapOptionsOrError {
-  std::optional<MapReadOptions> options;
-  std::optional<GridSettingError> error;
-};
-GridMapOptionsOrError map_read_options(const GridMapSettings& settings, double radius);
+// The reader's options for a robot of `radius` metres. Throws GridSettingError for a cell
+// size that is not a positive finite number, a tolerance that is negative, not finite or not
+// smaller than the radius, or a component that is neither form.
+MapReadOptions map_read_options(const GridMapSettings& settings, double radius);
 
 }  // namespace surecover::io

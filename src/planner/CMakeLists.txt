@@ -1,4 +1,4 @@
-# The planner library: Boost.Geometry and Eigen only, no I/O, no rendering.
+# The planner library: Boost.Geometry, Clipper and Eigen only, no I/O, no rendering.
 surecover_library(surecover_planner
   SOURCES
     geometry/vec2.cpp
@@ -23,4 +23,5 @@ surecover_library(surecover_planner
     plan/forays.cpp
     plan/planner.cpp
     plan/resource_usage.cpp
-  PUBLIC_DEPS Eigen3::Eigen Boost::headers Threads::Threads)
+  PUBLIC_DEPS Eigen3::Eigen Boost::headers Threads::Threads
+  PRIVATE_DEPS PkgConfig::POLYCLIPPING)

@@ -6,13 +6,17 @@
 #include "planner/coverage/region_union.h"
 #include "planner/coverage/stadium.h"
 
+#include "planner/geometry/boost_geometry.h"
+
 #include "io/map_reader.h"
 #include "support/claimed_plan.h"
 
+#include <boost/geometry/algorithms/is_valid.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 namespace surecover {
 namespace {
@@ -131,16 +135,20 @@ TEST(CoverageGrid, CountsAndMarksSamplePoints) {
   EXPECT_EQ(grid.count_uncovered(r, ~std::size_t{0}), 0u);
 }
 
+MultiPolygon square(double x, double y, double side) {
+  Polygon p;
+  p.outer = {{x, y}, {x + side, y}, {x + side, y + side}, {x, y + side}};
+  return {p};
+}
+
+bool valid(const MultiPolygon& m) { return boost::geometry::is_valid(bgx::to_boost(m)); }
+
 TEST(RegionUnion, MergeTreeEqualsTheAreaOfDisjointAndOverlappingParts) {
   std::vector<MultiPolygon> parts;
-  for (int i = 0; i < 37; ++i) {  // unit squares overlapping by half along x
-    Polygon sq;
-    const double x = 0.5 * i;
-    sq.outer = {{x, 0}, {x + 1, 0}, {x + 1, 1}, {x, 1}};
-    parts.push_back({sq});
-  }
+  for (int i = 0; i < 37; ++i) parts.push_back(square(0.5 * i, 0, 1));  // overlapping by half along x
   EXPECT_NEAR(area(union_all(parts, 1)), 0.5 * 36 + 1, 1e-9);
   EXPECT_NEAR(area(union_all(parts, 2)), 0.5 * 36 + 1, 1e-9);
+  EXPECT_EQ(union_all(parts, 1).size(), 1u);
   EXPECT_TRUE(union_all({}, 1).empty());
   // The Z-order sort inside union_all: reversed input, empty parts, the same area.
   std::vector<MultiPolygon> reversed(parts.rbegin(), parts.rend());
@@ -149,25 +157,95 @@ TEST(RegionUnion, MergeTreeEqualsTheAreaOfDisjointAndOverlappingParts) {
   EXPECT_NEAR(area(union_all({parts[3]}, 1)), 1.0, 1e-12);  // one region: a single point of Z order
 }
 
-TEST(RegionUnion, NestedAndApartRegionsTakeTheShortcutsWithTheSameArea) {
-  // Merge-tree shortcuts (region_union.cpp): a convex region inside another, regions with
-  // boxes apart, a region touching another along a side (general overlay), empty regions.
-  const auto square = [](double x, double y, double side) {
-    Polygon p;
-    p.outer = {{x, y}, {x + side, y}, {x + side, y + side}, {x, y + side}};
-    return MultiPolygon{p};
-  };
+TEST(RegionUnion, NestedApartTouchingAndClockwiseRegions) {
   EXPECT_NEAR(area(union_all({square(0, 0, 4), square(1, 1, 1)}, 1)), 16.0, 1e-12);
   EXPECT_NEAR(area(union_all({square(1, 1, 1), square(0, 0, 4)}, 1)), 16.0, 1e-12);
   EXPECT_NEAR(area(union_all({square(0, 0, 1), square(0, 0, 1)}, 1)), 1.0, 1e-12);
   const MultiPolygon apart = union_all({square(0, 0, 1), square(5, 5, 2), MultiPolygon{}, square(0, 3, 1)}, 1);
   EXPECT_EQ(apart.size(), 3u);
   EXPECT_NEAR(area(apart), 6.0, 1e-12);
-  EXPECT_NEAR(area(union_all({square(0, 0, 1), square(1, 0, 1)}, 1)), 2.0, 1e-12);
-  // A non-convex container takes the general overlay: an L around a square in its notch.
+  const MultiPolygon side_by_side = union_all({square(0, 0, 1), square(1, 0, 1)}, 1);
+  EXPECT_EQ(side_by_side.size(), 1u);
+  EXPECT_NEAR(area(side_by_side), 2.0, 1e-12);
   Polygon l_shape;
   l_shape.outer = {{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 3}, {0, 3}};
   EXPECT_NEAR(area(union_all({MultiPolygon{l_shape}, square(1.5, 1.5, 1)}, 1)), 5.0 + 1.0, 1e-12);
+  // A clockwise input ring is a region all the same (the non-zero rule needs one orientation).
+  MultiPolygon clockwise = square(0.5, 0, 1);
+  std::reverse(clockwise[0].outer.begin(), clockwise[0].outer.end());
+  EXPECT_NEAR(area(union_all({square(0, 0, 1), clockwise}, 1)), 1.5, 1e-12);
+  // Degenerate input: a zero-area sliver and a collinear ring add nothing.
+  Polygon sliver;
+  sliver.outer = {{0, 0}, {2, 0}, {4, 0}};
+  EXPECT_NEAR(area(union_all({square(0, 0, 1), MultiPolygon{sliver}}, 1)), 1.0, 1e-12);
+}
+
+TEST(RegionUnion, OutputIsValidWhereRegionsTouchAtAPoint) {
+  // Corners touching: two polygons or one, either way valid for Boost.Geometry (OGC).
+  const MultiPolygon corners = union_all({square(0, 0, 1), square(1, 1, 1)}, 1);
+  EXPECT_TRUE(valid(corners));
+  EXPECT_NEAR(area(corners), 2.0, 1e-12);
+  // A frame of four bars whose last corner only touches: a hole touching the outer ring.
+  Polygon bottom, right, top, left;
+  bottom.outer = {{0, 0}, {3, 0}, {3, 1}, {0, 1}};
+  right.outer = {{2, 1}, {3, 1}, {3, 3}, {2, 3}};
+  top.outer = {{1, 3}, {3, 3}, {3, 4}, {1, 4}};
+  left.outer = {{0, 1}, {1, 1}, {1, 3}, {0, 3}};  // touches `top` at (1, 3) only
+  const MultiPolygon frame = union_all({{bottom}, {right}, {top}, {left}}, 1);
+  EXPECT_TRUE(valid(frame));
+  EXPECT_NEAR(area(frame), 3 + 2 + 2 + 2, 1e-12);
+  // A region with a hole keeps it; an island inside the hole stays a polygon of its own.
+  Polygon ring = square(0, 0, 6)[0];
+  Ring hole = square(1, 1, 4)[0].outer;
+  std::reverse(hole.begin(), hole.end());
+  ring.holes.push_back(hole);
+  const MultiPolygon island = union_all({{ring}, square(2, 2, 2)}, 2);
+  EXPECT_TRUE(valid(island));
+  EXPECT_EQ(island.size(), 2u);
+  EXPECT_NEAR(area(island), 36 - 16 + 4, 1e-12);
+}
+
+TEST(RegionUnion, ManyConvexRegionsAgreeWithBoostAndClaimNothingOutside) {
+  // 3,000 random convex polygons (inscribed stadia) over a 20 m square: the merge tree's
+  // area equals the region-by-region Boost.Geometry union's (to 1e-7: Boost 1.74 rounds its
+  // overlays to a coarser integer grid, off by ~8e-9 here), the result does not depend on
+  // the thread count, and no sample point inside it lies farther than the integer grid's
+  // rounding (1e-14 of the extent; bound 1e-12) outside every region.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> coord(0.0, 20.0), step(-1.5, 1.5);
+  std::vector<MultiPolygon> regions;
+  for (int i = 0; i < 3000; ++i) {
+    const Vec2 a(coord(rng), coord(rng));
+    regions.push_back({Polygon{inscribed_stadium(a, a + Vec2(step(rng), step(rng)), 0.3, 16), {}}});
+  }
+  const MultiPolygon one = union_all(regions, 1);
+  const MultiPolygon two = union_all(regions, 2);
+  ASSERT_EQ(one.size(), two.size());
+  for (std::size_t i = 0; i < one.size(); ++i) EXPECT_EQ(one[i].outer, two[i].outer);
+  EXPECT_TRUE(valid(one));
+  const std::vector<MultiPolygon> first(regions.begin(), regions.begin() + 600);
+  EXPECT_NEAR(area(union_all(first, 1)), area(union_accumulated(first)), 1e-7 * area(union_accumulated(first)));
+  const bgx::MultiPolygon result = bgx::to_boost(one);
+  std::uniform_real_distribution<double> sample(-0.5, 20.5);
+  int inside_result = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Vec2 x(sample(rng), sample(rng));
+    if (!boost::geometry::within(bgx::to_point(x), result)) continue;
+    ++inside_result;
+    double nearest = INFINITY;
+    bool in_some = false;
+    for (const MultiPolygon& r : regions) {
+      const bgx::MultiPolygon b = bgx::to_boost(r);
+      if (boost::geometry::covered_by(bgx::to_point(x), b)) { in_some = true; break; }
+      for (const Polygon& p : r)
+        for (std::size_t i = 0, j = p.outer.size() - 1; i < p.outer.size(); j = i++)
+          nearest = std::min(nearest, distance_to_segment(x, p.outer[j], p.outer[i]));
+    }
+    if (!in_some) {
+      EXPECT_LT(nearest, 1e-12 * 21) << x.transpose();
+    }
+  }
+  EXPECT_GT(inside_result, 1000);
 }
 
 TEST(CoverageGrid, SkippingCoveredRowsKeepsCountsExact) {

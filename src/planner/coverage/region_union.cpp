@@ -1,117 +1,45 @@
-// Purpose: pairwise merge-tree union with Boost.Geometry.
+// Purpose: union of many regions: one Clipper (Vatti sweep) per block of neighbouring
+// regions, then one over the blocks; the paper's region-by-region variant with Boost.Geometry.
 #include "planner/coverage/region_union.h"
 
-#include "planner/coverage/union_tree.h"
+#include "planner/geometry/boost_geometry.h"
 
 #include <boost/geometry/algorithms/union.hpp>
+#include <clipper.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
-#include <numeric>
 #include <thread>
 
 namespace surecover {
 namespace {
 
-// Twice the signed area of triangle a, b, c: > 0 when c is left of a -> b.
-double side(const bgx::Point& a, const bgx::Point& b, const bgx::Point& c) {
-  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-}
+// Inputs per union of the merge tree. A constant, not a function of the thread count, so
+// the tree (and with it every rounding) is the same whatever `threads` is. Clipper's sweep
+// costs about (vertices x active edges), so small groups of neighbours are cheapest.
+constexpr std::size_t kFanIn = 8;
 
-// A closed counter-clockwise ring with no reflex vertex.
-bool is_convex(const bgx::Ring& r) {
-  const std::size_t n = r.size() - 1;  // closed: the first point repeats
-  if (r.size() < 4) return false;
-  for (std::size_t i = 0; i < n; ++i)
-    if (side(r[i], r[(i + 1) % n], r[(i + 2) % n]) < 0.0) return false;
-  return true;
-}
+// Integer coordinates up to 1e15 (Clipper's full range, 128-bit products: as fast here as
+// its 2^30 range, and 1e6 times finer). One unit is about 1e-15 of the regions' extent.
+constexpr double kIntegerRange = 1.0e15;
 
-// Every vertex of `inner` on the inner side of (or on) every side of the convex `outer`.
-bool inside_convex(const bgx::Ring& inner, const bgx::Ring& outer) {
-  for (std::size_t i = 0; i + 1 < outer.size(); ++i)
-    for (const bgx::Point& v : inner)
-      if (side(outer[i], outer[i + 1], v) < 0.0) return false;
-  return true;
-}
+// The map from plane coordinates to Clipper's integers: v -> round((v - origin) * scale).
+// `scale` is a power of two, so the multiplication is exact and the only error is the
+// rounding, at most half a unit per coordinate.
+struct IntegerFrame {
+  Vec2 origin{0.0, 0.0};
+  double scale = 1.0;
 
-bgx::Box box_of(const bgx::MultiPolygon& m) {
-  bgx::Box b(bgx::Point(INFINITY, INFINITY), bgx::Point(-INFINITY, -INFINITY));
-  for (const bgx::Polygon& p : m)
-    for (const bgx::Point& v : p.outer()) {
-      b.min_corner() = bgx::Point(std::min(b.min_corner().x(), v.x()), std::min(b.min_corner().y(), v.y()));
-      b.max_corner() = bgx::Point(std::max(b.max_corner().x(), v.x()), std::max(b.max_corner().y(), v.y()));
-    }
-  return b;
-}
-
-bool boxes_apart(const bgx::Box& a, const bgx::Box& b) {
-  return a.max_corner().x() < b.min_corner().x() || b.max_corner().x() < a.min_corner().x() ||
-         a.max_corner().y() < b.min_corner().y() || b.max_corner().y() < a.min_corner().y();
-}
-
-// a u b, with two shortcuts that skip the general overlay (most merges of the tree's lowest
-// levels): strictly apart boxes (the union is both lists), and one convex polygon inside
-// another (the union is the container; a vertex of the inner one rounded just outside can
-// only make the result smaller, never larger).
-void merge_pair(const bgx::MultiPolygon& a, const bgx::MultiPolygon& b, bgx::MultiPolygon& out) {
-  if (a.empty() || b.empty()) {
-    out = a.empty() ? b : a;
-    return;
+  ClipperLib::IntPoint to_int(const Vec2& v) const {
+    return {static_cast<ClipperLib::cInt>(std::llround((v.x() - origin.x()) * scale)),
+            static_cast<ClipperLib::cInt>(std::llround((v.y() - origin.y()) * scale))};
   }
-  if (boxes_apart(box_of(a), box_of(b))) {
-    out = a;
-    out.insert(out.end(), b.begin(), b.end());
-    return;
+  Vec2 to_plane(const ClipperLib::IntPoint& p) const {
+    return {origin.x() + static_cast<double>(p.X) / scale, origin.y() + static_cast<double>(p.Y) / scale};
   }
-  if (a.size() == 1 && b.size() == 1 && a[0].inners().empty() && b[0].inners().empty()) {
-    const bgx::Ring& ra = a[0].outer();
-    const bgx::Ring& rb = b[0].outer();
-    if (is_convex(rb) && inside_convex(ra, rb)) {
-      out = b;
-      return;
-    }
-    if (is_convex(ra) && inside_convex(rb, ra)) {
-      out = a;
-      return;
-    }
-  }
-  boost::geometry::union_(a, b, out);
-}
-
-}  // namespace
-
-namespace detail {
-
-bgx::MultiPolygon union_tree(std::vector<bgx::MultiPolygon> level, int threads) {
-  if (level.empty()) return {};
-  while (level.size() > 1) {
-    std::vector<bgx::MultiPolygon> next((level.size() + 1) / 2);
-    const auto merge = [&](std::size_t k) {
-      if (2 * k + 1 < level.size()) merge_pair(level[2 * k], level[2 * k + 1], next[k]);
-      else next[k] = std::move(level[2 * k]);
-    };
-    const std::size_t pairs = next.size();
-    const int workers = std::max(1, std::min<int>(threads, static_cast<int>(pairs / 4)));
-    if (workers <= 1) {
-      for (std::size_t k = 0; k < pairs; ++k) merge(k);
-    } else {
-      std::vector<std::thread> pool;
-      for (int w = 0; w < workers; ++w)
-        pool.emplace_back([&, w] {
-          for (std::size_t k = static_cast<std::size_t>(w); k < pairs; k += static_cast<std::size_t>(workers)) merge(k);
-        });
-      for (auto& t : pool) t.join();
-    }
-    level = std::move(next);
-  }
-  return std::move(level.front());
-}
-
-}  // namespace detail
-
-namespace {
+};
 
 // Interleaves the low 16 bits of x and y (Morton / Z order).
 std::uint32_t interleave(std::uint32_t x, std::uint32_t y) {
@@ -126,31 +54,43 @@ std::uint32_t interleave(std::uint32_t x, std::uint32_t y) {
   return spread(x) | (spread(y) << 1);
 }
 
-// Indices of the non-empty regions in Z order of their bounding-box centres (ties by
-// index): neighbours in the merge tree then overlap, so its intermediate unions stay small.
-std::vector<std::size_t> spatial_order(const std::vector<MultiPolygon>& regions) {
+struct Extent {
+  Vec2 lo{INFINITY, INFINITY};
+  Vec2 hi{-INFINITY, -INFINITY};
+  void add(const Vec2& v) { lo = lo.cwiseMin(v); hi = hi.cwiseMax(v); }
+  bool empty() const { return !(lo.x() <= hi.x()); }
+};
+
+Extent extent_of(const MultiPolygon& m) {
+  Extent e;
+  for (const Polygon& p : m)
+    for (const Vec2& v : p.outer) e.add(v);
+  return e;
+}
+
+// Indices of the regions with an outer vertex, in Z order of their bounding-box centres
+// (ties by index): neighbours then fall into one block, so the blocks' unions stay small.
+std::vector<std::size_t> spatial_order(const std::vector<MultiPolygon>& regions, Extent& all) {
   std::vector<std::size_t> order;
   std::vector<Vec2> centre(regions.size());
-  Vec2 lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+  Extent centres;
   for (std::size_t i = 0; i < regions.size(); ++i) {
-    if (regions[i].empty()) continue;
-    Vec2 rlo(INFINITY, INFINITY), rhi(-INFINITY, -INFINITY);
-    for (const Polygon& p : regions[i])
-      for (const Vec2& v : p.outer) { rlo = rlo.cwiseMin(v); rhi = rhi.cwiseMax(v); }
-    if (!(rlo.x() <= rhi.x())) continue;  // no outer vertex: nothing to merge
-    centre[i] = 0.5 * (rlo + rhi);
-    lo = lo.cwiseMin(centre[i]);
-    hi = hi.cwiseMax(centre[i]);
+    const Extent e = extent_of(regions[i]);
+    if (e.empty()) continue;
+    all.add(e.lo);
+    all.add(e.hi);
+    centre[i] = 0.5 * (e.lo + e.hi);
+    centres.add(centre[i]);
     order.push_back(i);
   }
   if (order.empty()) return order;
-  const double extent = std::max({hi.x() - lo.x(), hi.y() - lo.y(), 1e-9});
+  const double size = std::max({centres.hi.x() - centres.lo.x(), centres.hi.y() - centres.lo.y(), 1e-9});
   std::vector<std::uint32_t> key(regions.size(), 0);
   for (const std::size_t i : order) {
     const auto cell = [&](double v, double l) {
-      return static_cast<std::uint32_t>(std::clamp((v - l) / extent * 65535.0, 0.0, 65535.0));
+      return static_cast<std::uint32_t>(std::clamp((v - l) / size * 65535.0, 0.0, 65535.0));
     };
-    key[i] = interleave(cell(centre[i].x(), lo.x()), cell(centre[i].y(), lo.y()));
+    key[i] = interleave(cell(centre[i].x(), centres.lo.x()), cell(centre[i].y(), centres.lo.y()));
   }
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return key[a] != key[b] ? key[a] < key[b] : a < b;
@@ -158,13 +98,119 @@ std::vector<std::size_t> spatial_order(const std::vector<MultiPolygon>& regions)
   return order;
 }
 
+IntegerFrame frame_for(const Extent& e) {
+  IntegerFrame f;
+  f.origin = 0.5 * (e.lo + e.hi);
+  const double half = std::max({0.5 * (e.hi.x() - e.lo.x()), 0.5 * (e.hi.y() - e.lo.y()), 1e-300});
+  f.scale = std::exp2(std::floor(std::log2(kIntegerRange / half)));
+  return f;
+}
+
+// One ring as a Clipper path with the orientation the non-zero rule needs: outer rings
+// counter-clockwise (positive), holes clockwise, whatever the input's orientation.
+ClipperLib::Path to_path(const Ring& ring, bool hole, const IntegerFrame& frame) {
+  ClipperLib::Path path;
+  path.reserve(ring.size());
+  for (const Vec2& v : ring) path.push_back(frame.to_int(v));
+  if ((signed_area(ring) < 0.0) != hole) std::reverse(path.begin(), path.end());
+  return path;
+}
+
+// Non-zero union of closed paths; the result's outer rings are counter-clockwise, its
+// holes clockwise, so it can feed another non-zero union as it is.
+ClipperLib::Paths union_paths(const ClipperLib::Paths& paths) {
+  ClipperLib::Clipper clipper;
+  clipper.AddPaths(paths, ClipperLib::ptSubject, true);
+  ClipperLib::Paths out;
+  clipper.Execute(ClipperLib::ctUnion, out, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+  return out;
+}
+
+// True when some ring of the tree visits one point twice.
+bool touches_itself(const ClipperLib::PolyNode& node) {
+  for (const ClipperLib::PolyNode* child : node.Childs) {
+    ClipperLib::Path sorted = child->Contour;
+    std::sort(sorted.begin(), sorted.end(), [](const ClipperLib::IntPoint& a, const ClipperLib::IntPoint& b) {
+      return a.X != b.X ? a.X < b.X : a.Y < b.Y;
+    });
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) return true;
+    if (touches_itself(*child)) return true;
+  }
+  return false;
+}
+
+Ring to_ring(const ClipperLib::Path& path, const IntegerFrame& frame) {
+  Ring ring;
+  ring.reserve(path.size());
+  for (const ClipperLib::IntPoint& p : path) ring.push_back(frame.to_plane(p));
+  return ring;
+}
+
+// Outer rings of the tree with their holes, islands inside holes as polygons of their own.
+void collect(const ClipperLib::PolyNode& node, const IntegerFrame& frame, MultiPolygon& out) {
+  for (const ClipperLib::PolyNode* outer : node.Childs) {
+    Polygon polygon;
+    polygon.outer = to_ring(outer->Contour, frame);
+    if (signed_area(polygon.outer) < 0.0) std::reverse(polygon.outer.begin(), polygon.outer.end());
+    for (const ClipperLib::PolyNode* hole : outer->Childs) {
+      Ring ring = to_ring(hole->Contour, frame);
+      if (signed_area(ring) > 0.0) std::reverse(ring.begin(), ring.end());
+      polygon.holes.push_back(std::move(ring));
+      collect(*hole, frame, out);
+    }
+    out.push_back(std::move(polygon));
+  }
+}
+
 }  // namespace
 
 MultiPolygon union_all(const std::vector<MultiPolygon>& regions, int threads) {
-  std::vector<bgx::MultiPolygon> level;
-  level.reserve(regions.size());
-  for (const std::size_t i : spatial_order(regions)) level.push_back(bgx::to_boost(regions[i]));
-  return bgx::from_boost(detail::union_tree(std::move(level), threads));
+  Extent all;
+  const std::vector<std::size_t> order = spatial_order(regions, all);
+  if (order.empty()) return {};
+  const IntegerFrame frame = frame_for(all);
+
+  // Leaves: each region's rings as integer paths, in Z order.
+  std::vector<ClipperLib::Paths> level(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+    for (const Polygon& p : regions[order[k]]) {
+      level[k].push_back(to_path(p.outer, false, frame));
+      for (const Ring& h : p.holes) level[k].push_back(to_path(h, true, frame));
+    }
+  // Merge tree: groups of kFanIn neighbours per level, groups merged concurrently.
+  while (level.size() > kFanIn) {
+    const std::size_t groups = (level.size() + kFanIn - 1) / kFanIn;
+    std::vector<ClipperLib::Paths> next(groups);
+    std::atomic<std::size_t> counter{0};
+    const auto work = [&] {
+      for (std::size_t g = counter++; g < groups; g = counter++) {
+        ClipperLib::Clipper clipper;
+        const std::size_t end = std::min(level.size(), (g + 1) * kFanIn);
+        for (std::size_t k = g * kFanIn; k < end; ++k) clipper.AddPaths(level[k], ClipperLib::ptSubject, true);
+        clipper.Execute(ClipperLib::ctUnion, next[g], ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+      }
+    };
+    const int workers = std::max(1, std::min<int>(threads, static_cast<int>(groups / 4)));
+    std::vector<std::thread> pool;
+    for (int t = 1; t < workers; ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+    level = std::move(next);
+  }
+  // Root: the last group, into a tree of outer rings and holes. Clipper's strictly simple
+  // mode is quadratic in a ring's length, so it is asked for only when a ring of the plain
+  // result visits a point twice (it touches itself: valid for Clipper, not for OGC/Boost).
+  ClipperLib::PolyTree tree;
+  for (const bool strictly_simple : {false, true}) {
+    ClipperLib::Clipper clipper;
+    for (const ClipperLib::Paths& paths : level) clipper.AddPaths(paths, ClipperLib::ptSubject, true);
+    clipper.StrictlySimple(strictly_simple);
+    clipper.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    if (!touches_itself(tree)) break;
+  }
+  MultiPolygon out;
+  collect(tree, frame, out);
+  return out;
 }
 
 MultiPolygon union_accumulated(const std::vector<MultiPolygon>& regions) {

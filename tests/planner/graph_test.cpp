@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 namespace surecover {
 namespace {
@@ -89,6 +90,82 @@ TEST(SegmentGraph, EdgesLandInsideTheirTargetsAndDoNotDependOnThreads) {
   for (std::size_t v = 0; v + 1 < one.nodes().size(); ++v)
     EXPECT_EQ(one.first_out_edge(static_cast<int>(v)) + one.out_edges(static_cast<int>(v)).size(),
               one.first_out_edge(static_cast<int>(v) + 1));
+}
+
+// The definition of an edge, pair by pair, without any pruning: the target face in front
+// of the source and the source on its inner side, the target's heading interval, the
+// safe-action test at its middle, the landing inside the target.
+std::vector<Edge> edges_by_definition(const SegmentGraph& g, const RayShooter& rays, double theta) {
+  std::vector<Edge> out;
+  const ConfigurationSpace& cs = rays.cspace();
+  const double tol = cs.tolerance();
+  for (std::size_t i = 0; i < g.nodes().size(); ++i) {
+    const StateSegment from = g.state_of(static_cast<int>(i), cs);
+    for (std::size_t j = 0; j < g.nodes().size(); ++j) {
+      const Node& t = g.nodes()[j];
+      if (t.face == from.face) continue;
+      const Face& face = cs.faces()[static_cast<std::size_t>(t.face)];
+      if (from.inward.dot(face.a - from.p) <= tol && from.inward.dot(face.b - from.p) <= tol &&
+          from.inward.dot(face.a - from.q) <= tol && from.inward.dot(face.b - from.q) <= tol)
+        continue;
+      if (cross(face.unit(), from.p - face.a) <= tol || cross(face.unit(), from.q - face.a) <= tol) continue;
+      const auto interval = landing_actions(from.p, from.q, t.p, t.q, from.inward, theta, 1e-6);
+      if (!interval) continue;
+      const double u = wrap_angle(interval->middle());
+      const auto next = next_possible_states(rays, from, u, theta);
+      if (!next || next->face != t.face) continue;
+      const double sp = face.unit().dot(next->p - face.a);
+      const double sq = face.unit().dot(next->q - face.a);
+      if (sp < t.start - tol || sq > t.start + (t.q - t.p).norm() + tol) continue;
+      out.push_back({static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), u, next->p, next->q});
+    }
+  }
+  return out;
+}
+
+void expect_same_edges(const std::vector<Edge>& a, const std::vector<Edge>& b, const std::string& what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (std::size_t e = 0; e < a.size(); ++e) {
+    ASSERT_EQ(a[e].source, b[e].source) << what << " edge " << e;
+    ASSERT_EQ(a[e].target, b[e].target) << what << " edge " << e;
+    ASSERT_EQ(a[e].u, b[e].u) << what << " edge " << e;
+    ASSERT_EQ(a[e].p, b[e].p) << what << " edge " << e;
+    ASSERT_EQ(a[e].q, b[e].q) << what << " edge " << e;
+  }
+}
+
+TEST(SegmentGraph, CandidatesByRaysAndTheAngleTestLoseNoEdge) {
+  // Every pruning build() does (targets found by rays, the subtended-angle test, the
+  // face-level tests) against the definition, on the degenerate small maps: a passage
+  // just wider than 2 rho, a hole touching the wall, tiny and collinear faces.
+  for (const char* map : {"room_with_hole", "narrow_passage", "hole_touching_wall", "tiny_faces", "collinear",
+                          "two_rooms_door", "l_shape", "wide_passage"}) {
+    const Environment env = io::read_map(testing::repo_path(std::string("maps/small/") + map + ".yaml")).environment;
+    const ConfigurationSpace cs = room_cspace(env);
+    const RayShooter rays(cs);
+    for (const double theta : {0.5 * kDeg, 1 * kDeg, 3 * kDeg, 10 * kDeg}) {
+      const std::string what = std::string(map) + " at " + std::to_string(theta / kDeg) + " degrees";
+      const SegmentGraph by_rays = SegmentGraph::build(rays, place_layers(cs, table_one_layers()),
+                                                       {theta, 2, TargetSearch::kRays});
+      const SegmentGraph all = SegmentGraph::build(rays, place_layers(cs, table_one_layers()),
+                                                   {theta, 1, TargetSearch::kAllPairs});
+      expect_same_edges(by_rays.edges(), all.edges(), what + ", rays against all pairs");
+      expect_same_edges(all.edges(), edges_by_definition(all, rays, theta), what + ", against the definition");
+    }
+  }
+}
+
+TEST(SegmentGraph, CandidatesByRaysOnTheMazeEqualAllPairs) {
+  const Environment env = io::read_map(testing::repo_path("maps/maze.yaml")).environment;
+  const ConfigurationSpace cs = room_cspace(env);
+  const RayShooter rays(cs);
+  const std::vector<Node> nodes = place_layers(cs, table_one_layers());
+  for (const double theta : {1 * kDeg, 2.5 * kDeg}) {
+    const SegmentGraph by_rays = SegmentGraph::build(rays, nodes, {theta, 2, TargetSearch::kRays});
+    const SegmentGraph all = SegmentGraph::build(rays, nodes, {theta, 2, TargetSearch::kAllPairs});
+    ASSERT_GT(all.edges().size(), 10000u);
+    expect_same_edges(by_rays.edges(), all.edges(), "maze at " + std::to_string(theta / kDeg) + " degrees");
+  }
 }
 
 TEST(Reachability, SearchAndFloydWarshallAgree) {

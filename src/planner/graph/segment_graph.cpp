@@ -1,10 +1,14 @@
-// Purpose: edge construction: analytic heading interval per node pair, then the safe-action
-// test at its middle. Parallel over source nodes, deterministic output.
+// Purpose: edge construction: candidate targets found by rays, then per candidate the
+// analytic heading interval and the safe-action test at its middle. Parallel over source
+// nodes, deterministic output.
 #include "planner/graph/segment_graph.h"
 
 #include "planner/graph/heading_interval.h"
 
+#include <algorithm>
 #include <atomic>
+#include <limits>
+#include <numbers>
 #include <thread>
 
 namespace surecover {
@@ -12,6 +16,19 @@ namespace {
 
 // Margin (radians) kept between an extremal heading and the source face's direction.
 constexpr double kHeadingMargin = 1e-6;
+
+// Radians taken off 2 theta_max in the subtended-angle test (rounding of hit points).
+constexpr double kSpreadSlack = 1e-6;
+
+// Does segment [a, b] subtend an angle of at least phi (given as cos, sin; phi in [0, pi))
+// from x, counter-clockwise from a to b? With c = cross, d = dot of a - x and b - x, the
+// angle is atan2(c, d) in (0, pi) for c > 0, and angle >= phi iff sin(angle - phi) >= 0.
+bool subtends_at_least(const Vec2& x, const Vec2& a, const Vec2& b, double cos_phi, double sin_phi) {
+  const Vec2 da = a - x;
+  const Vec2 db = b - x;
+  const double c = cross(da, db);
+  return c > 0.0 && c * cos_phi - da.dot(db) * sin_phi >= 0.0;
+}
 
 }  // namespace
 
@@ -27,12 +44,30 @@ StateSegment SegmentGraph::state_of(int node, const ConfigurationSpace& cspace) 
 
 std::vector<Edge> SegmentGraph::edges_from(const RayShooter& rays, const StateSegment& from,
                                            std::int32_t source_id, double theta_max) const {
+  std::vector<std::size_t> all(nodes_.size());
+  for (std::size_t j = 0; j < all.size(); ++j) all[j] = j;
+  return edges_to(rays, from, source_id, theta_max, all);
+}
+
+std::vector<Edge> SegmentGraph::edges_to(const RayShooter& rays, const StateSegment& from,
+                                         std::int32_t source_id, double theta_max,
+                                         std::span<const std::size_t> targets) const {
   std::vector<Edge> out;
   const ConfigurationSpace& cs = rays.cspace();
   const double tol = cs.tolerance();
+  const double pad = candidate_pad(cs);
   const auto& faces = cs.faces();
-  for (std::size_t g = 0; g + 1 < face_begin_.size(); ++g) {
-    if (static_cast<int>(g) == from.face || face_begin_[g] == face_begin_[g + 1]) continue;
+  const double spread = std::max(0.0, 2.0 * theta_max - kSpreadSlack);
+  const double cos_spread = std::cos(spread);
+  const double sin_spread = std::sin(spread);
+  std::size_t k = 0;
+  while (k < targets.size()) {
+    const std::size_t g = static_cast<std::size_t>(nodes_[targets[k]].face);
+    std::size_t face_end = k;
+    while (face_end < targets.size() && static_cast<std::size_t>(nodes_[targets[face_end]].face) == g) ++face_end;
+    const std::span<const std::size_t> on_face = targets.subspan(k, face_end - k);
+    k = face_end;
+    if (static_cast<int>(g) == from.face) continue;
     const Face& face = faces[g];
     // The target face must lie (partly) in front of the source, and the source behind
     // nothing of it: both start points strictly on the target's inner side.
@@ -43,8 +78,16 @@ std::vector<Edge> SegmentGraph::edges_from(const RayShooter& rays, const StateSe
     if (cross(gdir, from.p - face.a) <= tol || cross(gdir, from.q - face.a) <= tol) continue;
     if (!landing_actions(from.p, from.q, face.a, face.b, from.inward, theta_max, kHeadingMargin))
       continue;
-    for (std::size_t j = face_begin_[g]; j < face_begin_[g + 1]; ++j) {
+    for (const std::size_t j : on_face) {
       const Node& target = nodes_[j];
+      // Every ray from p and from q with a heading in [u - theta, u + theta] lands in the
+      // target (the safe quadrilateral holds them), so the target, padded against rounding,
+      // subtends at least 2 theta from both: a test without atan2 that most pairs fail.
+      const Vec2 a = target.p - pad * gdir;
+      const Vec2 b = target.q + pad * gdir;
+      if (!subtends_at_least(from.p, a, b, cos_spread, sin_spread) ||
+          !subtends_at_least(from.q, a, b, cos_spread, sin_spread))
+        continue;
       const auto interval =
           landing_actions(from.p, from.q, target.p, target.q, from.inward, theta_max, kHeadingMargin);
       if (!interval) continue;
@@ -62,6 +105,146 @@ std::vector<Edge> SegmentGraph::edges_from(const RayShooter& rays, const StateSe
   return out;
 }
 
+double SegmentGraph::candidate_pad(const ConfigurationSpace& cspace) {
+  // Around a ray's first hit, metres: covers the shooter's rounding and a primitive that
+  // touches the swept quadrilateral within the safe-action tolerance (1e-9 x size).
+  return 1e4 * cspace.tolerance();
+}
+
+void SegmentGraph::add_nodes_meeting(std::size_t face, double lo, double hi, double pad,
+                                     std::vector<std::size_t>& found, std::vector<std::uint64_t>& seen,
+                                     std::uint64_t stamp) const {
+  for (std::size_t r = face_runs_[face]; r < face_runs_[face + 1]; ++r) {
+    const Run& run = runs_[r];
+    const auto run_end = by_start_.begin() + static_cast<std::ptrdiff_t>(run.end);
+    // Nodes of the run with start in [lo - max_length - pad, hi + pad], then by length.
+    auto it = std::lower_bound(by_start_.begin() + static_cast<std::ptrdiff_t>(run.begin), run_end,
+                               lo - run.max_length - pad,
+                               [&](std::size_t j, double v) { return nodes_[j].start < v; });
+    for (; it != run_end; ++it) {
+      const Node& n = nodes_[*it];
+      if (n.start > hi + pad) break;
+      if (seen[*it] != stamp && n.start + (n.q - n.p).norm() + pad >= lo) {
+        seen[*it] = stamp;
+        found.push_back(*it);
+      }
+    }
+  }
+}
+
+std::vector<std::size_t> SegmentGraph::reachable_candidates(const RayShooter& rays, const StateSegment& from,
+                                                            double theta_max) const {
+  const ConfigurationSpace& cs = rays.cspace();
+  const double pad = candidate_pad(cs);
+  const Vec2 middle = 0.5 * (from.p + from.q);
+  const double base = angle_of(from.inward);
+  std::vector<std::size_t> found;
+  // seen[j] == stamp: node j is already in `found` (a new stamp per call, never reset).
+  thread_local std::vector<std::uint64_t> seen;
+  thread_local std::uint64_t stamp = 0;
+  if (seen.size() < nodes_.size()) seen.resize(nodes_.size(), 0);
+  ++stamp;
+  // Faces hit by consecutive rays, with the range of arc lengths hit on each: the nodes
+  // meeting the range hold every hit point of those rays (and perhaps a few more).
+  struct Window {
+    std::size_t face;
+    double lo, hi;
+    int last_ray;
+  };
+  std::vector<Window> open;
+  const auto flush_older_than = [&](int ray) {
+    for (std::size_t w = 0; w < open.size();) {
+      if (open[w].last_ray >= ray) {
+        ++w;
+        continue;
+      }
+      add_nodes_meeting(open[w].face, open[w].lo, open[w].hi, pad, found, seen, stamp);
+      open[w] = open.back();
+      open.pop_back();
+    }
+  };
+  // Headings base - pi/2 + theta/2 + i theta: every heading range [u - theta, u + theta]
+  // into C holds one of them at least theta/2 inside its ends.
+  for (int i = 0;; ++i) {
+    const double relative = -std::numbers::pi / 2 + (i + 0.5) * theta_max;
+    if (relative >= std::numbers::pi / 2) break;
+    const auto hit = rays.shoot(middle, base + relative);
+    if (hit) {
+      const std::vector<int>& near = hit->primitive.is_face()
+                                         ? faces_near_face_[static_cast<std::size_t>(hit->primitive.index)]
+                                         : faces_near_arc_[static_cast<std::size_t>(hit->primitive.index)];
+      for (const int g : near) {
+        if (g == from.face) continue;
+        const Face& face = cs.faces()[static_cast<std::size_t>(g)];
+        if (distance_to_segment(hit->point, face.a, face.b) > pad) continue;
+        const double s = face.unit().dot(hit->point - face.a);
+        const auto w = std::find_if(open.begin(), open.end(),
+                                    [&](const Window& x) { return x.face == static_cast<std::size_t>(g); });
+        if (w != open.end()) {
+          w->lo = std::min(w->lo, s);
+          w->hi = std::max(w->hi, s);
+          w->last_ray = i;
+        } else {
+          open.push_back({static_cast<std::size_t>(g), s, s, i});
+        }
+      }
+    }
+    flush_older_than(i);
+  }
+  flush_older_than(std::numeric_limits<int>::max());
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+void SegmentGraph::index_candidates(const RayShooter& rays) {
+  const ConfigurationSpace& cs = rays.cspace();
+  const double pad = candidate_pad(cs);
+  const Vec2 pad2(pad, pad);
+  std::vector<PrimitiveRef> near;
+  const auto faces_meeting = [&](const Vec2& lo, const Vec2& hi) {
+    near.clear();
+    rays.primitives_near(lo - pad2, hi + pad2, near);
+    std::vector<int> faces;
+    for (const PrimitiveRef& ref : near)
+      if (ref.is_face()) faces.push_back(ref.index);
+    std::sort(faces.begin(), faces.end());
+    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+    return faces;
+  };
+  faces_near_face_.clear();
+  for (const Face& f : cs.faces()) faces_near_face_.push_back(faces_meeting(f.a.cwiseMin(f.b), f.a.cwiseMax(f.b)));
+  faces_near_arc_.clear();
+  for (const Arc& a : cs.arcs()) {
+    const Vec2 r(a.radius, a.radius);
+    faces_near_arc_.push_back(faces_meeting(a.centre - r, a.centre + r));
+  }
+
+  const std::size_t face_count = face_begin_.size() - 1;
+  by_start_.clear();
+  runs_.clear();
+  face_runs_.assign(face_count + 1, 0);
+  for (std::size_t f = 0; f < face_count; ++f) {
+    std::vector<std::size_t> on_face;
+    for (std::size_t j = face_begin_[f]; j < face_begin_[f + 1]; ++j) on_face.push_back(j);
+    std::stable_sort(on_face.begin(), on_face.end(), [&](std::size_t a, std::size_t b) {
+      return nodes_[a].layer != nodes_[b].layer ? nodes_[a].layer < nodes_[b].layer : nodes_[a].start < nodes_[b].start;
+    });
+    for (std::size_t i = 0; i < on_face.size();) {
+      Run run;
+      run.begin = by_start_.size();
+      const int layer = nodes_[on_face[i]].layer;
+      for (; i < on_face.size() && nodes_[on_face[i]].layer == layer; ++i) {
+        const Node& n = nodes_[on_face[i]];
+        run.max_length = std::max(run.max_length, (n.q - n.p).norm());
+        by_start_.push_back(on_face[i]);
+      }
+      run.end = by_start_.size();
+      runs_.push_back(run);
+    }
+    face_runs_[f + 1] = runs_.size();
+  }
+}
+
 SegmentGraph SegmentGraph::build(const RayShooter& rays, std::vector<Node> nodes,
                                  const GraphOptions& options) {
   SegmentGraph graph;
@@ -72,13 +255,27 @@ SegmentGraph SegmentGraph::build(const RayShooter& rays, std::vector<Node> nodes
   for (const Node& n : graph.nodes_) ++graph.face_begin_[static_cast<std::size_t>(n.face) + 1];
   for (std::size_t f = 0; f < face_count; ++f) graph.face_begin_[f + 1] += graph.face_begin_[f];
 
+  graph.index_candidates(rays);
+
   const std::size_t n_nodes = graph.nodes_.size();
+  // Candidates by rays cost about pi / theta_max rays per node, testing every node costs
+  // n_nodes cheap tests; measured break-even about 12 tests per ray (docs/PERFORMANCE.md).
+  const bool by_rays = options.targets == TargetSearch::kRays ||
+                       (options.targets == TargetSearch::kAuto &&
+                        12.0 * std::numbers::pi / options.theta_max < static_cast<double>(n_nodes));
+  std::vector<std::size_t> all;
+  if (!by_rays)
+    for (std::size_t j = 0; j < n_nodes; ++j) all.push_back(j);
   std::vector<std::vector<Edge>> per_node(n_nodes);
   std::atomic<std::size_t> next_node{0};
   const auto worker = [&] {
-    for (std::size_t i = next_node++; i < n_nodes; i = next_node++)
-      per_node[i] = graph.edges_from(rays, graph.state_of(static_cast<int>(i), cs),
-                                     static_cast<std::int32_t>(i), options.theta_max);
+    for (std::size_t i = next_node++; i < n_nodes; i = next_node++) {
+      const StateSegment from = graph.state_of(static_cast<int>(i), cs);
+      const auto id = static_cast<std::int32_t>(i);
+      per_node[i] = by_rays ? graph.edges_to(rays, from, id, options.theta_max,
+                                             graph.reachable_candidates(rays, from, options.theta_max))
+                            : graph.edges_to(rays, from, id, options.theta_max, all);
+    }
   };
   const int threads = std::max(1, options.threads);
   if (threads == 1) {

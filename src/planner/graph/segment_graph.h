@@ -21,9 +21,17 @@ struct Edge {
   Vec2 q;
 };
 
+// How build() finds the targets to test from each node. Both give the same edges.
+enum class TargetSearch {
+  kAuto,      // kRays when the nodes outnumber 12 x pi / theta_max rays, else kAllPairs
+  kRays,      // reachable_candidates: about pi / theta_max rays per node
+  kAllPairs,  // every node (cheaper on small or open maps)
+};
+
 struct GraphOptions {
   double theta_max = 0.0;  // radians, in (0, pi/2)
   int threads = 1;         // edge construction threads; the result does not depend on it
+  TargetSearch targets = TargetSearch::kAuto;
 };
 
 class SegmentGraph {
@@ -46,11 +54,42 @@ class SegmentGraph {
 
   StateSegment state_of(int node, const ConfigurationSpace& cspace) const;
 
+  // The nodes an edge from `from` can reach, a superset found without testing node pairs:
+  // rays from the middle of `from`, theta_max apart over the headings into C, and the nodes
+  // holding (within a small pad) the points where they first meet dC. An edge with heading
+  // u lands every ray from its source segment with a heading in [u - theta_max, u +
+  // theta_max] inside its target, and one of the rays lies in that range, so every target
+  // is found. Sorted, no repeats. Needs the index that build() makes.
+  std::vector<std::size_t> reachable_candidates(const RayShooter& rays, const StateSegment& from,
+                                                double theta_max) const;
+
  private:
+  // Nodes of one layer on one face, sorted by start; an index range into by_start_.
+  struct Run {
+    std::size_t begin = 0;
+    std::size_t end = 0;
+    double max_length = 0.0;  // metres
+  };
+  // Edges from `from` to the nodes `targets` (sorted), in target order.
+  std::vector<Edge> edges_to(const RayShooter& rays, const StateSegment& from, std::int32_t source_id,
+                             double theta_max, std::span<const std::size_t> targets) const;
+  // Builds by_start_, runs_ and the faces near each primitive (bounding boxes within the
+  // candidate pad: a superset of the faces a ray's hit point can be that close to).
+  void index_candidates(const RayShooter& rays);
+  static double candidate_pad(const ConfigurationSpace& cspace);
+  // Appends (once, by `seen`) the nodes of `face` meeting arc lengths [lo - pad, hi + pad].
+  void add_nodes_meeting(std::size_t face, double lo, double hi, double pad, std::vector<std::size_t>& found,
+                         std::vector<std::uint64_t>& seen, std::uint64_t stamp) const;
+
   std::vector<Node> nodes_;
   std::vector<Edge> edges_;
   std::vector<std::size_t> out_offsets_;  // CSR: size nodes + 1
   std::vector<std::size_t> face_begin_;   // nodes of face f: [face_begin_[f], face_begin_[f+1])
+  std::vector<std::size_t> by_start_;     // node indices, run by run
+  std::vector<Run> runs_;                 // runs of face f: [face_runs_[f], face_runs_[f+1])
+  std::vector<std::size_t> face_runs_;
+  std::vector<std::vector<int>> faces_near_face_;  // per face of dC
+  std::vector<std::vector<int>> faces_near_arc_;   // per arc of dC
 };
 
 }  // namespace surecover

@@ -7,20 +7,23 @@
 namespace surecover {
 
 StadiumRows::StadiumRows(const Vec2& a, const Vec2& b, double r)
-    : a_(a), b_(b), r_(r), has_rectangle_(false), corners_{} {
+    : a_(a), b_(b), r_(r), y_min_(std::min(a.y(), b.y()) - r), y_max_(std::max(a.y(), b.y()) + r) {
   const Vec2 d = b - a;
   const double len = d.norm();
   if (len > 0.0) {
     const Vec2 n = left_normal(d) / len;
-    corners_[0] = a - r * n;
-    corners_[1] = b - r * n;
-    corners_[2] = b + r * n;
-    corners_[3] = a + r * n;
-    has_rectangle_ = true;
+    const Vec2 corners[4] = {a - r * n, b - r * n, b + r * n, a + r * n};
+    for (int i = 0; i < 4; ++i) {
+      const Vec2& u = corners[i];
+      const Vec2& v = corners[(i + 1) % 4];
+      if (u.y() == v.y()) continue;  // horizontal: its end points are on the neighbours
+      side_[sides_++] = {std::min(u.y(), v.y()), std::max(u.y(), v.y()), u, (v.x() - u.x()) / (v.y() - u.y())};
+    }
   }
 }
 
 std::optional<std::pair<double, double>> StadiumRows::row(double y) const {
+  if (y < y_min_ || y > y_max_) return std::nullopt;
   double lo = INFINITY;
   double hi = -INFINITY;
   for (const Vec2* c : {&a_, &b_}) {  // the end disks
@@ -30,15 +33,12 @@ std::optional<std::pair<double, double>> StadiumRows::row(double y) const {
     lo = std::min(lo, c->x() - w);
     hi = std::max(hi, c->x() + w);
   }
-  if (has_rectangle_) {  // clip the line against the rectangle a +- r n, b +- r n
-    for (int i = 0; i < 4; ++i) {
-      const Vec2& u = corners_[i];
-      const Vec2& v = corners_[(i + 1) % 4];
-      if ((u.y() - y) * (v.y() - y) > 0.0 || u.y() == v.y()) continue;
-      const double x = u.x() + (y - u.y()) / (v.y() - u.y()) * (v.x() - u.x());
-      lo = std::min(lo, x);
-      hi = std::max(hi, x);
-    }
+  for (int i = 0; i < sides_; ++i) {  // the rectangle a +- r n, b +- r n
+    const Side& s = side_[i];
+    if (y < s.y_min || y > s.y_max) continue;
+    const double x = s.start.x() + (y - s.start.y()) * s.slope;
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
   }
   if (!(lo <= hi)) return std::nullopt;
   return std::pair{lo, hi};

@@ -9,7 +9,8 @@
 
 namespace surecover {
 
-// Stad(a, b, r) prepared for row queries: the end disks and the rectangle's corners.
+// Stad(a, b, r) prepared for row queries: the end disks, and the rectangle's sides that
+// are not horizontal with their slopes (dx/dy), so a row costs no division.
 class StadiumRows {
  public:
   StadiumRows(const Vec2& a, const Vec2& b, double r);
@@ -17,10 +18,16 @@ class StadiumRows {
   std::optional<std::pair<double, double>> row(double y) const;
 
  private:
+  struct Side {
+    double y_min, y_max;  // the side's extent in y
+    Vec2 start;           // one end
+    double slope;         // dx / dy
+  };
   Vec2 a_, b_;
   double r_;
-  bool has_rectangle_;
-  Vec2 corners_[4];
+  double y_min_, y_max_;  // the stadium's extent in y
+  int sides_ = 0;
+  Side side_[4];
 };
 
 // The points within rho of all four corner segments [p, q2], [q, p2], [p, p2], [q, q2] of

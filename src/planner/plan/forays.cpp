@@ -12,7 +12,7 @@ namespace {
 
 // Edges whose coverage test is run ahead at once; big enough to keep threads busy, small
 // enough that few "adds coverage" answers go stale before their edge's turn.
-constexpr std::size_t kBlock = 2048;
+constexpr std::size_t kBlock = 512;
 
 }  // namespace
 

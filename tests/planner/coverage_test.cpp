@@ -273,6 +273,76 @@ TEST(CoverageGrid, SkippingCoveredRowsKeepsCountsExact) {
   EXPECT_EQ(grid.count_uncovered(b, ~std::size_t{0}), 0u);
 }
 
+TEST(CoverageGrid, BandsAndSamplesOutsideWKeepCountsExact) {
+  // A room with a hole; random long steps (diagonal, steep, flat) marked one by one. After
+  // each mark, counts of other random steps equal a brute force over every sample: inside
+  // the step's rows, inside W, not yet covered. This exercises the band skip (bands of 8
+  // rows under a step's band extent) and the rows skipped beside walls.
+  const Environment w = io::read_map(testing::repo_path("maps/small/room_with_hole.yaml")).environment;
+  const double spacing = 0.02;
+  CoverageGrid grid(w, spacing);
+  const Vec2 lo = w.min_corner();
+  const long cols = static_cast<long>(std::ceil((w.max_corner().x() - lo.x()) / spacing));
+  const long rows = static_cast<long>(std::ceil((w.max_corner().y() - lo.y()) / spacing));
+  std::vector<char> covered(static_cast<std::size_t>(cols * rows), 0);
+  const auto sample = [&](long r, long c) -> Vec2 { return lo + Vec2((c + 0.5) * spacing, (r + 0.5) * spacing); };
+  const auto brute = [&](const StepRegion& s, bool mark) {
+    std::size_t n = 0;
+    for (long r = 0; r < rows; ++r) {
+      const auto span = s.row(sample(r, 0).y());
+      if (!span) continue;
+      for (long c = 0; c < cols; ++c) {
+        const Vec2 x = sample(r, c);
+        if (x.x() < span->first || x.x() > span->second) continue;
+        char& cov = covered[static_cast<std::size_t>(r * cols + c)];
+        if (mark) cov = 1;
+        else if (!cov && inside(w.polygon(), x)) ++n;
+      }
+    }
+    return n;
+  };
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> px(lo.x(), w.max_corner().x()), py(lo.y(), w.max_corner().y());
+  std::uniform_real_distribution<double> jitter(-0.15, 0.15);
+  const auto random_step = [&] {
+    const Vec2 p(px(rng), py(rng)), p2(px(rng), py(rng));
+    const Vec2 q = p + Vec2(jitter(rng), jitter(rng)), q2 = p2 + Vec2(jitter(rng), jitter(rng));
+    return StepRegion{p, q, p2, q2, kRho};
+  };
+  std::size_t nonzero = 0, zero = 0;
+  for (int k = 0; k < 60; ++k) {
+    for (int j = 0; j < 4; ++j) {
+      const StepRegion query = random_step();
+      const std::size_t expected = brute(query, false);
+      EXPECT_EQ(grid.count_uncovered(query, ~std::size_t{0}), expected) << k << " " << j;
+      ++(expected ? nonzero : zero);
+    }
+    const StepRegion step = random_step();
+    grid.mark(step);
+    brute(step, true);
+  }
+  EXPECT_GT(nonzero, 20u);
+  EXPECT_GT(zero, 2u);  // late queries fall in covered space: the skips are exercised
+}
+
+TEST(StepRegion, BandExtentHoldsEveryRowOfTheBand) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> v(0.0, 5.0), j(-0.2, 0.2), band(0.0, 0.3);
+  for (int k = 0; k < 300; ++k) {
+    const Vec2 p(v(rng), v(rng)), p2(v(rng), v(rng));
+    const StepRegion s{p, p + Vec2(j(rng), j(rng)), p2, p2 + Vec2(j(rng), j(rng)), kRho};
+    const double y0 = v(rng) - 0.5, y1 = y0 + band(rng);
+    const auto extent = s.band_extent(y0, y1);
+    for (int i = 0; i <= 20; ++i) {
+      const auto row = s.row(y0 + (y1 - y0) * i / 20);
+      if (!row) continue;
+      ASSERT_TRUE(extent) << k;
+      EXPECT_LE(extent->first, row->first) << k;
+      EXPECT_GE(extent->second, row->second) << k;
+    }
+  }
+}
+
 TEST(Envelope, ReachIsRhoTimesOnePlusCosecant) {
   EXPECT_NEAR(envelope_reach(0.3, 1 * kDeg), 0.3 * (1 + 1 / std::sin(1 * kDeg)), 1e-12);
   EXPECT_GT(envelope_reach(0.3, 1 * kDeg), 0.3 * (1 + 1 / std::tan(1 * kDeg)));

@@ -49,11 +49,16 @@ TEST(Planner, ResultsDoNotDependOnTheThreadCount) {
   options.theta_max = 1.5 * kDeg;
   options.threads = 1;
   const PlanResult one = plan_coverage(env, options);
-  options.threads = 2;
-  const PlanResult two = plan_coverage(env, options);
-  expect_same_plan(one, two);
-  EXPECT_EQ(one.ccr_area, two.ccr_area);
-  EXPECT_EQ(one.edges, two.edges);
+  // 2 and 4 threads: one and three helpers run the foray loop's coverage tests ahead.
+  for (const int threads : {2, 4}) {
+    options.threads = threads;
+    const PlanResult other = plan_coverage(env, options);
+    expect_same_plan(one, other);
+    EXPECT_EQ(one.ccr_area, other.ccr_area);
+    EXPECT_EQ(one.edges, other.edges);
+    ASSERT_EQ(one.ccr.size(), other.ccr.size());
+    for (std::size_t i = 0; i < one.ccr.size(); ++i) EXPECT_EQ(one.ccr[i].outer, other.ccr[i].outer);
+  }
 }
 
 TEST(Planner, CoverageFallsAsTheErrorGrows) {

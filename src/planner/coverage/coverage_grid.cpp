@@ -2,6 +2,7 @@
 #include "planner/coverage/coverage_grid.h"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cmath>
 
@@ -16,6 +17,15 @@ std::uint64_t word_mask(long w, long c0, long c1) {
   return mask;
 }
 
+// bits_ and full_ are read and written as relaxed atomics: count_uncovered may run on
+// other threads while mark runs (coverage_grid.h). Plain loads and stores on x86-64.
+template <typename T> T load(const T& v) {
+  return std::atomic_ref<T>(const_cast<T&>(v)).load(std::memory_order_relaxed);
+}
+template <typename T> void store(T& v, T value) {
+  std::atomic_ref<T>(v).store(value, std::memory_order_relaxed);
+}
+
 }  // namespace
 
 CoverageGrid::CoverageGrid(const Vec2& lo, const Vec2& hi, double spacing)
@@ -24,6 +34,43 @@ CoverageGrid::CoverageGrid(const Vec2& lo, const Vec2& hi, double spacing)
   rows_ = std::max(1L, static_cast<long>(std::ceil((hi.y() - lo.y()) / spacing)));
   words_per_row_ = (cols_ + 63) / 64;
   bits_.assign(static_cast<std::size_t>(words_per_row_ * rows_), 0);
+  outside_.assign(bits_.size(), 0);
+  full_.assign(static_cast<std::size_t>(words_per_row_ * ((rows_ + kBandRows - 1) / kBandRows)), 0);
+}
+
+CoverageGrid::CoverageGrid(const Environment& w, double spacing)
+    : CoverageGrid(w.min_corner(), w.max_corner(), spacing) {
+  // Row by row, even-odd: a sample is inside W when an odd number of W's edges cross the
+  // row to its left (every ring alike, so the holes are outside).
+  std::vector<double> crossings;
+  for (long r = 0; r < rows_; ++r) {
+    const double y = origin_.y() + (static_cast<double>(r) + 0.5) * spacing_;
+    crossings.clear();
+    for (const WallEdge& e : w.edges())
+      if ((e.a.y() > y) != (e.b.y() > y))
+        crossings.push_back(e.a.x() + (y - e.a.y()) / (e.b.y() - e.a.y()) * (e.b.x() - e.a.x()));
+    std::sort(crossings.begin(), crossings.end());
+    std::uint64_t* row = outside_.data() + r * words_per_row_;
+    std::size_t k = 0;  // crossings left of the current sample
+    for (long c = 0; c < cols_; ++c) {
+      const double x = origin_.x() + (static_cast<double>(c) + 0.5) * spacing_;
+      while (k < crossings.size() && crossings[k] < x) ++k;
+      if (k % 2 == 0) row[c / 64] |= 1ULL << (c % 64);
+    }
+  }
+  for (long b = 0; b * kBandRows < rows_; ++b)
+    for (long wd = 0; wd < words_per_row_; ++wd) update_full(b, wd);
+}
+
+void CoverageGrid::update_full(long b, long w) {
+  // Columns past the last one count as full; so do rows past the last one.
+  const std::uint64_t pad = (w == words_per_row_ - 1 && cols_ % 64 != 0) ? ~0ULL << (cols_ % 64) : 0;
+  std::uint64_t all = ~0ULL;
+  for (long r = b * kBandRows; r < std::min(rows_, (b + 1) * kBandRows); ++r) {
+    const std::size_t i = static_cast<std::size_t>(r * words_per_row_ + w);
+    all &= bits_[i] | outside_[i] | pad;  // only the writer calls this: plain reads
+  }
+  store(full_[static_cast<std::size_t>(b * words_per_row_ + w)], static_cast<std::uint8_t>(all == ~0ULL ? 1 : 0));
 }
 
 bool CoverageGrid::columns(double lo, double hi, long& first, long& last) const {
@@ -35,9 +82,10 @@ bool CoverageGrid::columns(double lo, double hi, long& first, long& last) const 
 
 bool CoverageGrid::row_covered(long r, long c0, long c1) const {
   const std::uint64_t* row = bits_.data() + r * words_per_row_;
+  const std::uint64_t* out = outside_.data() + r * words_per_row_;
   for (long w = c0 / 64; w <= c1 / 64; ++w) {
     const std::uint64_t mask = word_mask(w, c0, c1);
-    if ((row[w] & mask) != mask) return false;
+    if (((load(row[w]) | out[w]) & mask) != mask) return false;
   }
   return true;
 }
@@ -52,8 +100,26 @@ void CoverageGrid::for_each_row(const StepRegion& region, bool skip_covered, Row
   long b0 = 0, b1 = 0;
   const bool box_has_columns = columns(lo.x() - spacing_, hi.x() + spacing_, b0, b1);
   for (long r = r0; r <= r1; ++r) {
+    if (skip_covered && (r % kBandRows == 0 || r == r0)) {
+      // A band whose words under the region's band extent are all full has nothing to
+      // count: skip its rows without computing them (most bands, late in Algorithm 1).
+      const long last = std::min(r1, (r / kBandRows + 1) * kBandRows - 1);
+      const auto extent = region.band_extent(origin_.y() + (static_cast<double>(r) + 0.5) * spacing_,
+                                             origin_.y() + (static_cast<double>(last) + 0.5) * spacing_);
+      long e0 = 0, e1 = 0;  // one more column on each side against rounding
+      bool skip = !extent || !columns(extent->first - spacing_, extent->second + spacing_, e0, e1);
+      if (!skip) {
+        skip = true;
+        const std::uint8_t* band = full_.data() + (r / kBandRows) * words_per_row_;
+        for (long w = e0 / 64; w <= e1 / 64 && skip; ++w) skip = load(band[w]) != 0;
+      }
+      if (skip) {
+        r = last;
+        continue;
+      }
+    }
     // A row whose samples under the bounding box are all covered has nothing to count:
-    // skipping it saves the analytic row interval (most rows, late in Algorithm 1).
+    // skipping it saves the analytic row interval.
     if (skip_covered && box_has_columns && row_covered(r, b0, b1)) continue;
     const double y = origin_.y() + (static_cast<double>(r) + 0.5) * spacing_;
     const auto span = region.row(y);
@@ -68,9 +134,10 @@ std::size_t CoverageGrid::count_uncovered(const StepRegion& region, std::size_t 
   std::size_t count = 0;
   for_each_row(region, true, [&](long r, long c0, long c1) {
     const std::uint64_t* row = bits_.data() + r * words_per_row_;
+    const std::uint64_t* out = outside_.data() + r * words_per_row_;
     for (long w = c0 / 64; w <= c1 / 64; ++w) {
       const std::uint64_t mask = word_mask(w, c0, c1);
-      count += static_cast<std::size_t>(std::popcount(~row[w] & mask));
+      count += static_cast<std::size_t>(std::popcount(~(load(row[w]) | out[w]) & mask));
     }
     return count < enough;
   });
@@ -78,15 +145,29 @@ std::size_t CoverageGrid::count_uncovered(const StepRegion& region, std::size_t 
 }
 
 void CoverageGrid::mark(const StepRegion& region) {
+  long band = -1, w_lo = 0, w_hi = -1;  // words touched in the current band
+  const auto update_band = [&] {
+    for (long w = w_lo; w <= w_hi; ++w) update_full(band, w);
+  };
   for_each_row(region, false, [&](long r, long c0, long c1) {
     std::uint64_t* row = bits_.data() + r * words_per_row_;
     for (long w = c0 / 64; w <= c1 / 64; ++w) {
       const std::uint64_t mask = word_mask(w, c0, c1);
       covered_ += static_cast<std::size_t>(std::popcount(~row[w] & mask));
-      row[w] |= mask;
+      store(row[w], row[w] | mask);
+    }
+    if (r / kBandRows != band) {
+      if (band >= 0) update_band();
+      band = r / kBandRows;
+      w_lo = c0 / 64;
+      w_hi = c1 / 64;
+    } else {
+      w_lo = std::min(w_lo, c0 / 64);
+      w_hi = std::max(w_hi, c1 / 64);
     }
     return true;
   });
+  if (band >= 0) update_band();
 }
 
 }  // namespace surecover

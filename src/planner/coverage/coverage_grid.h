@@ -4,6 +4,7 @@
 #pragma once
 
 #include "planner/coverage/step_region.h"
+#include "planner/geometry/environment.h"
 
 #include <cstdint>
 #include <vector>
@@ -14,19 +15,28 @@ class CoverageGrid {
  public:
   // Sample points at the centres of square cells of side `spacing` metres over [lo, hi].
   CoverageGrid(const Vec2& lo, const Vec2& hi, double spacing);
+  // The same over W's bounding box, with the samples outside W set aside: never counted
+  // as uncovered (a step's region lies in W), so the bands and rows beside walls can be
+  // skipped once everything inside W there is covered.
+  CoverageGrid(const Environment& w, double spacing);
 
   double spacing() const { return spacing_; }
-  // Number of uncovered sample points inside the region, counting stops at `enough`.
+  // Number of uncovered sample points (inside W) in the region; counting stops at `enough`.
   std::size_t count_uncovered(const StepRegion& region, std::size_t enough) const;
-  // Marks the sample points inside the region as covered.
+  // Marks the sample points inside the region as covered. count_uncovered may run on other
+  // threads meanwhile (one thread marks): samples only ever become covered and every
+  // shared word is accessed atomically, so such a count is at least the count after the
+  // mark, and "fewer than `enough`" stays true once found.
   void mark(const StepRegion& region);
   std::size_t covered() const { return covered_; }
 
  private:
   // Cell columns [first, last] whose centres lie in [lo, hi], clamped; false if none.
   bool columns(double lo, double hi, long& first, long& last) const;
-  // True when every sample of row r in columns [c0, c1] is covered.
+  // True when every sample of row r in columns [c0, c1] is covered or outside W.
   bool row_covered(long r, long c0, long c1) const;
+  // Recomputes full_ of band b, word w.
+  void update_full(long b, long w);
   // Calls fn(row, first column, last column) for the region's samples row by row, until fn
   // returns false; with skip_covered, rows fully covered under the bounding box are skipped.
   template <typename RowFn> void for_each_row(const StepRegion& region, bool skip_covered, RowFn&& fn) const;
@@ -36,7 +46,12 @@ class CoverageGrid {
   long cols_ = 0;
   long rows_ = 0;
   long words_per_row_ = 0;
-  std::vector<std::uint64_t> bits_;  // 1 = covered
+  std::vector<std::uint64_t> bits_;     // 1 = covered
+  std::vector<std::uint64_t> outside_;  // 1 = outside W (all 0 without W)
+  // Bands of kBandRows rows: full_[b * words_per_row_ + w] = 1 when every sample of band b
+  // in word w is covered or outside W, so a region there has nothing to count.
+  static constexpr long kBandRows = 8;
+  std::vector<std::uint8_t> full_;
   std::size_t covered_ = 0;
 };
 

@@ -66,6 +66,33 @@ std::optional<std::pair<double, double>> StepRegion::row(double y) const {
   return std::pair{lo, hi};
 }
 
+std::optional<std::pair<double, double>> StepRegion::band_extent(double y_lo, double y_hi) const {
+  double lo = -INFINITY;
+  double hi = INFINITY;
+  const double slab_lo = y_lo - rho;
+  const double slab_hi = y_hi + rho;
+  for (const auto& [a, b] : {std::pair{p, q2}, std::pair{q, p2}, std::pair{p, p2}, std::pair{q, q2}}) {
+    // The axis a + t (b - a), t in [0, 1], clipped to slab_lo <= y <= slab_hi.
+    double t0 = 0.0, t1 = 1.0;
+    const double dy = b.y() - a.y();
+    if (dy == 0.0) {
+      if (a.y() < slab_lo || a.y() > slab_hi) return std::nullopt;
+    } else {
+      const double ta = (slab_lo - a.y()) / dy;
+      const double tb = (slab_hi - a.y()) / dy;
+      t0 = std::max(t0, std::min(ta, tb));
+      t1 = std::min(t1, std::max(ta, tb));
+      if (t0 > t1) return std::nullopt;
+    }
+    const double x0 = a.x() + t0 * (b.x() - a.x());
+    const double x1 = a.x() + t1 * (b.x() - a.x());
+    lo = std::max(lo, std::min(x0, x1) - rho);
+    hi = std::min(hi, std::max(x0, x1) + rho);
+    if (lo > hi) return std::nullopt;
+  }
+  return std::pair{lo, hi};
+}
+
 std::pair<Vec2, Vec2> StepRegion::bounds() const {
   const Vec2 r(rho, rho);
   const Vec2 lo = (p.cwiseMin(q2) - r).cwiseMax(q.cwiseMin(p2) - r);

@@ -110,9 +110,7 @@ PlanResult plan_coverage(const Environment& environment, const PlannerOptions& o
     return StepRegion{from.p, from.q, edge.p, edge.q, rho};
   };
   const auto new_tracker = [&] {
-    return CoverageTracker(options.min_gain, CoverageGrid(environment.min_corner(),
-                                                          environment.max_corner(),
-                                                          options.coverage_grid));
+    return CoverageTracker(options.min_gain, CoverageGrid(environment, options.coverage_grid));
   };
 
   t0 = Clock::now();

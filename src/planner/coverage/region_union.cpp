@@ -172,11 +172,12 @@ MultiPolygon union_all(const std::vector<MultiPolygon>& regions, int threads) {
 
   // Leaves: each region's rings as integer paths, in Z order.
   std::vector<ClipperLib::Paths> level(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k)
+  for (std::size_t k = 0; k < order.size(); ++k) {
     for (const Polygon& p : regions[order[k]]) {
       level[k].push_back(to_path(p.outer, false, frame));
       for (const Ring& h : p.holes) level[k].push_back(to_path(h, true, frame));
     }
+  }
   // Merge tree: groups of kFanIn neighbours per level, groups merged concurrently.
   while (level.size() > kFanIn) {
     const std::size_t groups = (level.size() + kFanIn - 1) / kFanIn;
@@ -190,7 +191,7 @@ MultiPolygon union_all(const std::vector<MultiPolygon>& regions, int threads) {
         clipper.Execute(ClipperLib::ctUnion, next[g], ClipperLib::pftNonZero, ClipperLib::pftNonZero);
       }
     };
-    const int workers = std::max(1, std::min<int>(threads, static_cast<int>(groups / 4)));
+    const int workers = std::max(1, std::min<int>(threads, static_cast<int>(groups)));
     std::vector<std::thread> pool;
     for (int t = 1; t < workers; ++t) pool.emplace_back(work);
     work();

@@ -120,7 +120,7 @@ void BM_CertainlyCovered(benchmark::State& state, const std::string& map) {
   state.SetItemsProcessed(state.iterations());
 }
 
-// Union of up to 4000 Theorem-1 polygons: merge tree (state.range(0) threads).
+// Union of up to 4000 Theorem-1 polygons: the Clipper merge tree (state.range(0) threads).
 void BM_UnionTree(benchmark::State& state, const std::string& map) {
   const Fixture& f = fixture(map);
   for (auto _ : state) benchmark::DoNotOptimize(union_all(f.regions, static_cast<int>(state.range(0))));
@@ -166,7 +166,7 @@ void register_all() {
     benchmark::RegisterBenchmark(("Plan/" + map).c_str(), BM_Plan, map, false)
         ->Arg(1)->Arg(2)->Unit(ms)->UseRealTime()->Iterations(1);
   benchmark::RegisterBenchmark("PlanReference/maze", BM_Plan, "maze", true)
-      ->Arg(1)->Unit(ms)->UseRealTime()->Iterations(1);
+      ->Arg(1)->Arg(2)->Unit(ms)->UseRealTime()->Iterations(1);
 }
 
 }  // namespace

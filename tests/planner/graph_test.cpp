@@ -95,30 +95,38 @@ TEST(SegmentGraph, EdgesLandInsideTheirTargetsAndDoNotDependOnThreads) {
 // The definition of an edge, pair by pair, without any pruning: the target face in front
 // of the source and the source on its inner side, the target's heading interval, the
 // safe-action test at its middle, the landing inside the target.
-std::vector<Edge> edges_by_definition(const SegmentGraph& g, const RayShooter& rays, double theta) {
+std::vector<Edge> edges_by_definition(const SegmentGraph& g, const RayShooter& rays, const StateSegment& from,
+                                      std::int32_t id, double theta) {
   std::vector<Edge> out;
   const ConfigurationSpace& cs = rays.cspace();
   const double tol = cs.tolerance();
+  for (std::size_t j = 0; j < g.nodes().size(); ++j) {
+    const Node& t = g.nodes()[j];
+    if (t.face == from.face) continue;
+    const Face& face = cs.faces()[static_cast<std::size_t>(t.face)];
+    if (from.inward.dot(face.a - from.p) <= tol && from.inward.dot(face.b - from.p) <= tol &&
+        from.inward.dot(face.a - from.q) <= tol && from.inward.dot(face.b - from.q) <= tol)
+      continue;
+    if (cross(face.unit(), from.p - face.a) <= tol || cross(face.unit(), from.q - face.a) <= tol) continue;
+    const auto interval = landing_actions(from.p, from.q, t.p, t.q, from.inward, theta, 1e-6);
+    if (!interval) continue;
+    const double u = wrap_angle(interval->middle());
+    const auto next = next_possible_states(rays, from, u, theta);
+    if (!next || next->face != t.face) continue;
+    const double sp = face.unit().dot(next->p - face.a);
+    const double sq = face.unit().dot(next->q - face.a);
+    if (sp < t.start - tol || sq > t.start + (t.q - t.p).norm() + tol) continue;
+    out.push_back({id, static_cast<std::int32_t>(j), u, next->p, next->q});
+  }
+  return out;
+}
+
+std::vector<Edge> edges_by_definition(const SegmentGraph& g, const RayShooter& rays, double theta) {
+  std::vector<Edge> out;
   for (std::size_t i = 0; i < g.nodes().size(); ++i) {
-    const StateSegment from = g.state_of(static_cast<int>(i), cs);
-    for (std::size_t j = 0; j < g.nodes().size(); ++j) {
-      const Node& t = g.nodes()[j];
-      if (t.face == from.face) continue;
-      const Face& face = cs.faces()[static_cast<std::size_t>(t.face)];
-      if (from.inward.dot(face.a - from.p) <= tol && from.inward.dot(face.b - from.p) <= tol &&
-          from.inward.dot(face.a - from.q) <= tol && from.inward.dot(face.b - from.q) <= tol)
-        continue;
-      if (cross(face.unit(), from.p - face.a) <= tol || cross(face.unit(), from.q - face.a) <= tol) continue;
-      const auto interval = landing_actions(from.p, from.q, t.p, t.q, from.inward, theta, 1e-6);
-      if (!interval) continue;
-      const double u = wrap_angle(interval->middle());
-      const auto next = next_possible_states(rays, from, u, theta);
-      if (!next || next->face != t.face) continue;
-      const double sp = face.unit().dot(next->p - face.a);
-      const double sq = face.unit().dot(next->q - face.a);
-      if (sp < t.start - tol || sq > t.start + (t.q - t.p).norm() + tol) continue;
-      out.push_back({static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), u, next->p, next->q});
-    }
+    const std::vector<Edge> from_i =
+        edges_by_definition(g, rays, g.state_of(static_cast<int>(i), rays.cspace()), static_cast<std::int32_t>(i), theta);
+    out.insert(out.end(), from_i.begin(), from_i.end());
   }
   return out;
 }
@@ -152,6 +160,36 @@ TEST(SegmentGraph, CandidatesByRaysAndTheAngleTestLoseNoEdge) {
       expect_same_edges(by_rays.edges(), all.edges(), what + ", rays against all pairs");
       expect_same_edges(all.edges(), edges_by_definition(all, rays, theta), what + ", against the definition");
     }
+  }
+}
+
+TEST(SegmentGraph, EdgesFromAKnownStartPointAgreeWithTheDefinition) {
+  // A known start lies on no node: a point on a face (the face's normal) or on an arc
+  // (pointing away from its centre, face -1). edges_from applies the angle test too.
+  for (const char* map : {"room_with_hole", "l_shape", "hole_touching_wall"}) {
+    const Environment env = io::read_map(testing::repo_path(std::string("maps/small/") + map + ".yaml")).environment;
+    const ConfigurationSpace cs = room_cspace(env);
+    const RayShooter rays(cs);
+    const SegmentGraph g = SegmentGraph::build(rays, place_layers(cs, table_one_layers()), {1 * kDeg, 1});
+    std::vector<StateSegment> starts;
+    for (std::size_t f = 0; f < cs.faces().size(); ++f) {
+      const Face& face = cs.faces()[f];
+      const Vec2 x = face.a + 0.37 * (face.b - face.a);
+      starts.push_back({x, x, face.inward_normal(), static_cast<int>(f)});
+    }
+    for (const Arc& a : cs.arcs()) {
+      const Vec2 x = a.point_at(a.start - 0.5 * a.sweep);
+      starts.push_back({x, x, (x - a.centre).normalized(), -1});
+    }
+    std::size_t edges = 0;
+    for (const double theta : {0.5 * kDeg, 2 * kDeg}) {
+      for (const StateSegment& s : starts) {
+        const std::vector<Edge> got = g.edges_from(rays, s, -1, theta);
+        expect_same_edges(got, edges_by_definition(g, rays, s, -1, theta), std::string(map) + " from a point");
+        edges += got.size();
+      }
+    }
+    EXPECT_GT(edges, 100u) << map;
   }
 }
 

@@ -326,19 +326,23 @@ TEST(CoverageGrid, BandsAndSamplesOutsideWKeepCountsExact) {
 }
 
 TEST(StepRegion, BandExtentHoldsEveryRowOfTheBand) {
+  // Random steps and bands (some wider than 2 rho, some beyond the region): every row of
+  // the region inside the band lies within the band's extent.
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> v(0.0, 5.0), j(-0.2, 0.2), band(0.0, 0.3);
+  std::uniform_real_distribution<double> v(0.0, 5.0), j(-0.2, 0.2), band(0.0, 0.8);
   for (int k = 0; k < 300; ++k) {
     const Vec2 p(v(rng), v(rng)), p2(v(rng), v(rng));
     const StepRegion s{p, p + Vec2(j(rng), j(rng)), p2, p2 + Vec2(j(rng), j(rng)), kRho};
     const double y0 = v(rng) - 0.5, y1 = y0 + band(rng);
     const auto extent = s.band_extent(y0, y1);
-    for (int i = 0; i <= 20; ++i) {
-      const auto row = s.row(y0 + (y1 - y0) * i / 20);
+    for (int i = 0; i <= 40; ++i) {
+      const auto row = s.row(y0 + (y1 - y0) * i / 40);
       if (!row) continue;
       ASSERT_TRUE(extent) << k;
-      EXPECT_LE(extent->first, row->first) << k;
-      EXPECT_GE(extent->second, row->second) << k;
+      // Exact where the extent is attained inside the band: equal up to rounding (the grid
+      // widens it by a column).
+      EXPECT_LE(extent->first, row->first + 1e-9) << k;
+      EXPECT_GE(extent->second, row->second - 1e-9) << k;
     }
   }
 }

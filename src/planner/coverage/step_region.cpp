@@ -69,25 +69,45 @@ std::optional<std::pair<double, double>> StepRegion::row(double y) const {
 std::optional<std::pair<double, double>> StepRegion::band_extent(double y_lo, double y_hi) const {
   double lo = -INFINITY;
   double hi = INFINITY;
-  const double slab_lo = y_lo - rho;
-  const double slab_hi = y_hi + rho;
   for (const auto& [a, b] : {std::pair{p, q2}, std::pair{q, p2}, std::pair{p, p2}, std::pair{q, q2}}) {
-    // The axis a + t (b - a), t in [0, 1], clipped to slab_lo <= y <= slab_hi.
-    double t0 = 0.0, t1 = 1.0;
     const double dy = b.y() - a.y();
-    if (dy == 0.0) {
-      if (a.y() < slab_lo || a.y() > slab_hi) return std::nullopt;
+    double left = 0.0, right = 0.0;
+    if (dy == 0.0) {  // a horizontal axis: disks of radius <= rho around it
+      if (a.y() < y_lo - rho || a.y() > y_hi + rho) return std::nullopt;
+      left = std::min(a.x(), b.x()) - rho;
+      right = std::max(a.x(), b.x()) + rho;
     } else {
-      const double ta = (slab_lo - a.y()) / dy;
-      const double tb = (slab_hi - a.y()) / dy;
-      t0 = std::max(t0, std::min(ta, tb));
-      t1 = std::min(t1, std::max(ta, tb));
-      if (t0 > t1) return std::nullopt;
+      // The axis as x = X(y), its part within rho of the band: [ya, yb].
+      const double k = (b.x() - a.x()) / dy;
+      const auto X = [&](double y) { return a.x() + (y - a.y()) * k; };
+      const double ya = std::max(std::min(a.y(), b.y()), y_lo - rho);
+      const double yb = std::min(std::max(a.y(), b.y()), y_hi + rho);
+      if (ya > yb) return std::nullopt;
+      // A point of the axis at height y in the band reaches rho either way; one at
+      // distance s above (below) the band reaches sqrt(rho^2 - s^2) into it, and over s the
+      // farthest reach of X +- that is X(band edge) +- rho sqrt(1 + k^2) when the axis
+      // leans that way (else the nearest such point, bounded by +- rho).
+      const double g = rho * std::sqrt(1.0 + k * k);
+      left = INFINITY;
+      right = -INFINITY;
+      const double c0 = std::max(ya, y_lo), c1 = std::min(yb, y_hi);
+      if (c0 <= c1) {  // the part inside the band
+        left = std::min(X(c0), X(c1)) - rho;
+        right = std::max(X(c0), X(c1)) + rho;
+      }
+      if (yb > y_hi) {  // the part above the band
+        const double y = std::max(ya, y_hi);
+        right = std::max(right, k > 0.0 ? X(y_hi) + g : X(y) + rho);
+        left = std::min(left, k < 0.0 ? X(y_hi) - g : X(y) - rho);
+      }
+      if (ya < y_lo) {  // the part below the band
+        const double y = std::min(yb, y_lo);
+        right = std::max(right, k < 0.0 ? X(y_lo) + g : X(y) + rho);
+        left = std::min(left, k > 0.0 ? X(y_lo) - g : X(y) - rho);
+      }
     }
-    const double x0 = a.x() + t0 * (b.x() - a.x());
-    const double x1 = a.x() + t1 * (b.x() - a.x());
-    lo = std::max(lo, std::min(x0, x1) - rho);
-    hi = std::min(hi, std::max(x0, x1) + rho);
+    lo = std::max(lo, left);
+    hi = std::min(hi, right);
     if (lo > hi) return std::nullopt;
   }
   return std::pair{lo, hi};

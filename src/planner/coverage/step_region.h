@@ -41,8 +41,8 @@ class StepRegion {
   // nullopt when the line misses it.
   std::optional<std::pair<double, double>> row(double y) const;
   // A superset of the region's x-extent between heights y_lo <= y_hi, or nullopt when the
-  // region misses that band: a stadium's points in the band lie within rho (in x) of its
-  // axis clipped to the band widened by rho, and the region lies in all four stadia.
+  // region misses that band: each stadium's extent over the band (exact up to where its
+  // axis ends), intersected (the region lies in all four stadia).
   std::optional<std::pair<double, double>> band_extent(double y_lo, double y_hi) const;
   // Bounding box (lo, hi) of the region's superset Stad(p, q2) n Stad(q, p2).
   std::pair<Vec2, Vec2> bounds() const;

@@ -1,5 +1,5 @@
-// Purpose: union of many regions: one Clipper (Vatti sweep) per block of neighbouring
-// regions, then one over the blocks; the paper's region-by-region variant with Boost.Geometry.
+// Purpose: union of many regions: a merge tree of Clipper (Vatti sweep) unions of eight
+// neighbours on an integer grid; the paper's region-by-region variant with Boost.Geometry.
 #include "planner/coverage/region_union.h"
 
 #include "planner/geometry/boost_geometry.h"

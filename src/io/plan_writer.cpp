@@ -57,16 +57,16 @@ std::string dump(const json& j, int indent) {
   return j.dump(indent, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
-}  // namespace
+json step_to_json(const PlanStep& s) {
+  return {{"u_deg", heading_degrees(s.u)},
+          {"from", json::array({point(s.from_p), point(s.from_q)})},
+          {"to", json::array({point(s.to_p), point(s.to_q)})}};
+}
 
-json plan_to_json(const std::string& map_name, const Environment& environment,
-                  const PlannerOptions& options, const PlanResult& result) {
+// plan.json without its steps ("steps" is an empty array).
+json plan_header_json(const std::string& map_name, const Environment& environment,
+                      const PlannerOptions& options, const PlanResult& result) {
   json steps = json::array();
-  for (const PlanStep& s : result.steps) {
-    steps.push_back({{"u_deg", heading_degrees(s.u)},
-                     {"from", json::array({point(s.from_p), point(s.from_q)})},
-                     {"to", json::array({point(s.to_p), point(s.to_q)})}});
-  }
   json layers = json::array();
   for (const Layer& l : options.layers) layers.push_back(json::array({l.length, l.max_offset}));
   json timings = json::object();
@@ -104,6 +104,35 @@ json plan_to_json(const std::string& map_name, const Environment& environment,
   };
 }
 
+// plan.json as text: the header indented by one space, the steps one per line, each
+// formatted on its own (a plan of 100,000 steps never becomes one document in memory).
+std::string plan_json_text(const std::string& map_name, const Environment& environment,
+                           const PlannerOptions& options, const PlanResult& result) {
+  std::string text = dump(plan_header_json(map_name, environment, options, result), 1);
+  // A raw newline never occurs inside a JSON string, so this is the key, not map text.
+  const std::string empty_steps = "\n \"steps\": [],";
+  const std::size_t at = text.find(empty_steps);
+  if (at == std::string::npos || result.steps.empty()) return text;
+  std::string steps = "\n \"steps\": [";
+  for (std::size_t i = 0; i < result.steps.size(); ++i) {
+    steps += i == 0 ? "\n  " : ",\n  ";
+    steps += step_to_json(result.steps[i]).dump(-1, ' ', false, json::error_handler_t::replace);
+  }
+  steps += "\n ],";
+  text.replace(at, empty_steps.size(), steps);
+  return text;
+}
+
+}  // namespace
+
+json plan_to_json(const std::string& map_name, const Environment& environment,
+                  const PlannerOptions& options, const PlanResult& result) {
+  json plan = plan_header_json(map_name, environment, options, result);
+  json& steps = plan["steps"];
+  for (const PlanStep& s : result.steps) steps.push_back(step_to_json(s));
+  return plan;
+}
+
 json region_to_geojson(const MultiPolygon& region, const std::string& map_name,
                        double theta_max_deg) {
   json polygons = json::array();
@@ -130,7 +159,7 @@ void write_plan_outputs(const std::filesystem::path& dir, const std::string& map
   // leaves nothing behind.
   const double theta_deg = theta_degrees(options.theta_max);
   const std::pair<const char*, std::string> files[] = {
-      {"plan.json", dump(plan_to_json(map_name, environment, options, result), 1)},
+      {"plan.json", plan_json_text(map_name, environment, options, result)},
       {"ccr.wkt", to_wkt(result.ccr) + "\n"},
       {"ccr.geojson", dump(region_to_geojson(result.ccr, map_name, theta_deg), -1)},
       {"envelope.wkt", to_wkt(result.envelope) + "\n"},

@@ -116,16 +116,6 @@ ClipperLib::Path to_path(const Ring& ring, bool hole, const IntegerFrame& frame)
   return path;
 }
 
-// Non-zero union of closed paths; the result's outer rings are counter-clockwise, its
-// holes clockwise, so it can feed another non-zero union as it is.
-ClipperLib::Paths union_paths(const ClipperLib::Paths& paths) {
-  ClipperLib::Clipper clipper;
-  clipper.AddPaths(paths, ClipperLib::ptSubject, true);
-  ClipperLib::Paths out;
-  clipper.Execute(ClipperLib::ctUnion, out, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-  return out;
-}
-
 // True when some ring of the tree visits one point twice.
 bool touches_itself(const ClipperLib::PolyNode& node) {
   for (const ClipperLib::PolyNode* child : node.Childs) {
@@ -178,7 +168,9 @@ MultiPolygon union_all(const std::vector<MultiPolygon>& regions, int threads) {
       for (const Ring& h : p.holes) level[k].push_back(to_path(h, true, frame));
     }
   }
-  // Merge tree: groups of kFanIn neighbours per level, groups merged concurrently.
+  // Merge tree: groups of kFanIn neighbours per level, groups merged concurrently. A
+  // union's outer rings come out counter-clockwise and its holes clockwise, so it feeds
+  // the next level's non-zero union as it is.
   while (level.size() > kFanIn) {
     const std::size_t groups = (level.size() + kFanIn - 1) / kFanIn;
     std::vector<ClipperLib::Paths> next(groups);

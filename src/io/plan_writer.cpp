@@ -112,7 +112,9 @@ std::string plan_json_text(const std::string& map_name, const Environment& envir
   // A raw newline never occurs inside a JSON string, so this is the key, not map text.
   const std::string empty_steps = "\n \"steps\": [],";
   const std::size_t at = text.find(empty_steps);
-  if (at == std::string::npos || result.steps.empty()) return text;
+  if (result.steps.empty()) return text;
+  // Should the header ever be laid out otherwise, the whole document the slow way.
+  if (at == std::string::npos) return dump(plan_to_json(map_name, environment, options, result), 1);
   std::string steps = "\n \"steps\": [";
   for (std::size_t i = 0; i < result.steps.size(); ++i) {
     steps += i == 0 ? "\n  " : ",\n  ";

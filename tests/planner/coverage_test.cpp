@@ -178,6 +178,10 @@ TEST(RegionUnion, NestedApartTouchingAndClockwiseRegions) {
   Polygon sliver;
   sliver.outer = {{0, 0}, {2, 0}, {4, 0}};
   EXPECT_NEAR(area(union_all({square(0, 0, 1), MultiPolygon{sliver}}, 1)), 1.0, 1e-12);
+  // Regions that all collapse to one point: no area, no union, no overflow of the scale.
+  Polygon point;
+  point.outer = {{3, 4}, {3, 4}, {3, 4}};
+  EXPECT_TRUE(union_all({MultiPolygon{point}, MultiPolygon{point}}, 1).empty());
 }
 
 TEST(RegionUnion, OutputIsValidWhereRegionsTouchAtAPoint) {

@@ -101,7 +101,10 @@ std::vector<std::size_t> spatial_order(const std::vector<MultiPolygon>& regions,
 IntegerFrame frame_for(const Extent& e) {
   IntegerFrame f;
   f.origin = 0.5 * (e.lo + e.hi);
-  const double half = std::max({0.5 * (e.hi.x() - e.lo.x()), 0.5 * (e.hi.y() - e.lo.y()), 1e-300});
+  // A floor relative to the coordinates' size keeps the scale finite for regions that
+  // all collapse to one point (they have no area; the union is then empty).
+  const double floor = 1e-9 * std::max({1.0, std::abs(f.origin.x()), std::abs(f.origin.y())});
+  const double half = std::max({0.5 * (e.hi.x() - e.lo.x()), 0.5 * (e.hi.y() - e.lo.y()), floor});
   f.scale = std::exp2(std::floor(std::log2(kIntegerRange / half)));
   return f;
 }

@@ -41,7 +41,7 @@ void expect_bad_input(const Outcome& r, const std::vector<std::string>& words) {
 }
 
 std::string real_map(const std::string& relative) {
-  return (fs::path(SURECOVER_SOURCE_DIR) / ".." / "shared" / "real-maps" / relative).string();
+  return (fs::path(SURECOVER_SOURCE_DIR) / "maps" / "real" / relative).string();
 }
 
 const char* const kRoomMap = "type octile\nheight 8\nwidth 10\nmap\n@@@@@@@@@@\n@........@\n@........@\n@..@@....@\n"

@@ -4,7 +4,7 @@ surecover_test(io_test
   DEPS surecover_io
   LABELS sanitizer-fast)
 # Map import: grid to polygon, ROS map_server, Moving AI, GeoJSON; the real maps of
-# ../shared/real-maps are planned and checked by the simulator.
+# maps/real are planned and checked by the simulator.
 surecover_test(io_import_test
   SOURCES occupancy_grid_test.cpp ros_map_test.cpp movingai_map_test.cpp geojson_map_test.cpp
   DEPS surecover_io surecover_sim PNG::PNG)

@@ -1,6 +1,6 @@
 // Purpose: Moving AI grid maps: header, free and obstacle characters, placement (origin at
 // the lower-left corner, first row on top, the cell size given), every kind of bad input,
-// and every real Moving AI map of ../shared/real-maps imported and planned.
+// and every real Moving AI map of maps/real imported and planned.
 #include "io/input_error.h"
 #include "io/map_reader.h"
 #include "io/movingai_map.h"

@@ -1,4 +1,4 @@
-// Purpose: test helper: what every real map of ../shared/real-maps must pass after import:
+// Purpose: test helper: what every real map of maps/real must pass after import:
 // a valid polygon, its area within 2 % of the chosen component's free cells (never more),
 // no obstacle cell's centre inside, and a plan at theta_max 1 degree that the independent
 // simulator confirms. Prints the figures (areas, vertices, plan) for the record.
@@ -24,9 +24,9 @@
 
 namespace surecover::testing {
 
-// CI clones the repository next to a copy of shared/.
+// The real public maps copied into the repository (maps/real/SOURCES.md).
 inline std::filesystem::path real_maps_dir() {
-  return std::filesystem::path(SURECOVER_SOURCE_DIR) / ".." / "shared" / "real-maps";
+  return std::filesystem::path(SURECOVER_SOURCE_DIR) / "maps" / "real";
 }
 
 // Every file under real_maps_dir() with this extension, sorted (empty if the folder is missing).

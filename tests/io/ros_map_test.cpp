@@ -2,7 +2,7 @@
 // with map_server's semantics (image rows top-down, origin of the lower-left pixel,
 // negate, thresholds, trinary/scale/raw, alpha, unknown = obstacle), image errors
 // (missing, truncated, wrong size, unknown format), and every real ROS map of
-// ../shared/real-maps imported and planned.
+// maps/real imported and planned.
 #include "io/input_error.h"
 #include "io/map_reader.h"
 #include "io/real_map_checks.h"

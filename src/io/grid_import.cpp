@@ -5,6 +5,7 @@
 #include "io/grid_components.h"
 #include "io/grid_trace.h"
 #include "io/inside_simplify.h"
+#include "io/reachable_region.h"
 #include "io/number_format.h"
 #include "planner/geometry/boost_geometry.h"
 
@@ -124,21 +125,34 @@ GridImport import_grid(const OccupancyGrid& grid, const GridImportOptions& optio
   r.chosen_cells = components.components[static_cast<std::size_t>(r.chosen)].cells;
   r.free_area = static_cast<double>(r.chosen_cells) * cell_area;
 
+  // Simplified in grid units (exact one-sided tests), checked and put together in metres:
+  // scaling, rotating and shifting keep the shape and vertices shared by two rings (touching
+  // points) map to the same point, but a vertex that only touches another ring's edge may
+  // cross it after rounding, so validity must be judged on the coordinates the planner gets.
   const Polygon traced = trace_component(components, grid.width, grid.height, r.chosen);
   r.holes_traced = traced.holes.size();
   r.vertices_traced = vertex_count(traced);
-  const InsideSimplification simplified = simplify_inside(traced, options.simplify / grid.cell_size);
+  r.faces_traced = r.vertices_traced;  // a closed ring has as many edges as vertices
+  const InsideSimplification simplified = simplify_inside(traced, options.simplify / grid.cell_size,
+                                                          [&](const Vec2& v) { return grid.to_world(v); });
   r.pieces_dropped = simplified.pieces_dropped;
-  r.dropped_area = simplified.dropped_area * cell_area;
-
-  // Grid units -> metres. Scaling, rotating and shifting keep the shape; vertices shared by
-  // two rings (touching points) map to the same point.
+  r.dropped_area = simplified.dropped_area;
   out.polygon = simplified.polygon;
-  for (Vec2& v : out.polygon.outer) v = grid.to_world(v);
-  for (Ring& h : out.polygon.holes)
-    for (Vec2& v : h) v = grid.to_world(v);
+  // The robot's own component: free space it can never reach (behind gaps narrower than the
+  // robot, however the cells connect) is cut off, as no plan could cover it.
+  if (options.robot_radius > 0.0) {
+    const ReachableRegion reach = reachable_region(out.polygon, options.robot_radius, options.containing);
+    if (reach.components == 0)
+      throw GeometryError("no disk of radius " + metres(options.robot_radius) +
+                          " fits in the chosen component once simplified (tolerance " + metres(options.simplify) +
+                          "): use a smaller --simplify");
+    r.reachable_components = reach.components;
+    r.unreachable_area = reach.dropped_area;
+    out.polygon = reach.polygon;
+  }
   r.holes = out.polygon.holes.size();
   r.vertices = vertex_count(out.polygon);
+  r.faces = r.vertices;
   r.area = area(out.polygon);
   return out;
 }

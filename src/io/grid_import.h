@@ -33,6 +33,9 @@ struct GridImportReport {
   double simplify = 0.0;        // metres, the tolerance used
   int pieces_dropped = 0;       // pieces cut off by simplification and dropped
   double dropped_area = 0.0;    // m^2
+  std::size_t faces_traced = 0, faces = 0;  // walls (edges) before and after simplification
+  int reachable_components = 1; // components of C the robot could start in
+  double unreachable_area = 0.0;  // m^2 of free space no position of the robot's component reaches
 };
 
 struct GridImport {

@@ -3,6 +3,7 @@
 // reassembly checked (or, where rings interfere, redone) with Boost.Geometry.
 #include "io/inside_simplify.h"
 
+#include "io/wall_straightening.h"
 #include "planner/coverage/region_union.h"
 #include "planner/geometry/boost_geometry.h"
 
@@ -17,6 +18,7 @@
 #include <boost/geometry/strategies/cartesian/distance_projected_point.hpp>
 
 #include <algorithm>
+#include <optional>
 
 namespace surecover::io {
 namespace {
@@ -75,34 +77,82 @@ using OneSidedDouglasPeucker = bg::strategy::simplify::douglas_peucker<bgx::Poin
 
 double area_of(const bgx::MultiPolygon& m) { return bg::area(m); }
 
-// The ring simplified, or the ring itself when the result is no longer a simple ring of the
-// same orientation (tried at tolerance, tolerance / 2 and tolerance / 4).
-bgx::Ring simplify_ring(const bgx::Ring& ring, double tolerance, bool hole) {
+// Whether `ring` (free space on its left) is a simple ring of the right orientation.
+bool simple_ring(const bgx::Ring& ring, bool hole) {
+  if (ring.size() < 4) return false;
+  bgx::Polygon check;
+  check.outer() = ring;
+  if (hole) std::reverse(check.outer().begin(), check.outer().end());
+  return bg::area(check) > 0.0 && bg::is_valid(check);
+}
+
+// The ring with straight walls (straighten_ring), else simplified by the one-sided
+// Douglas-Peucker, else the ring itself, whichever first is still a simple ring of the same
+// orientation (Douglas-Peucker tried at tolerance, tolerance / 2 and tolerance / 4).
+bgx::Ring simplify_ring(const bgx::Ring& ring, double tolerance, bool hole, bool straighten) {
+  // Outer rings counter-clockwise and holes clockwise: free space on the left of both. The
+  // straight ring is kept only when it gives up free space and adds none.
+  bgx::Ring out = straighten ? bgx::to_ring(straighten_ring(bgx::from_ring(ring), tolerance)) : ring;
+  if (straighten && simple_ring(out, hole) && out.size() < ring.size()) {
+    bgx::Polygon before, after;
+    before.outer() = ring;
+    after.outer() = out;
+    if (hole) {
+      std::reverse(before.outer().begin(), before.outer().end());
+      std::reverse(after.outer().begin(), after.outer().end());
+    }
+    if (hole ? bg::covered_by(before, after) : bg::covered_by(after, before)) return out;
+  }
   for (double t = tolerance; t >= tolerance / 4.0; t /= 2.0) {
-    bgx::Ring out;
+    out.clear();
     bg::simplify(ring, out, t, OneSidedDouglasPeucker());
-    if (out.size() < 4) continue;
-    bgx::Polygon check;
-    check.outer() = out;
-    if (hole) std::reverse(check.outer().begin(), check.outer().end());
-    if (bg::area(check) > 0.0 && bg::is_valid(check)) return out;
+    if (simple_ring(out, hole)) return out;
   }
   return ring;
 }
 
-}  // namespace
+// Whether `p` lies in `q`, up to rounding: covered_by, or a difference of at most 1e-9 of
+// q's area.
+bool inside(const bgx::Polygon& p, const bgx::Polygon& q) {
+  if (bg::covered_by(p, q)) return true;
+  bgx::MultiPolygon outside;
+  bg::difference(p, q, outside);
+  return bg::area(outside) <= 1e-9 * bg::area(q);
+}
 
+// The largest piece of `m` (m not empty).
+bgx::Polygon largest_piece(const bgx::MultiPolygon& m) {
+  std::size_t largest = 0;
+  for (std::size_t i = 1; i < m.size(); ++i)
+    if (bg::area(m[i]) > bg::area(m[largest])) largest = i;
+  bgx::Polygon p = m[largest];
+  bg::correct(p);
+  return p;
+}
 
-InsideSimplification simplify_inside(const Polygon& polygon, double tolerance) {
+// `kept` with what lies outside `exact` cut away once more. The intersection that made
+// `kept` can lose a hole of `exact` that touches other rings only at vertices (seen on the
+// depot: a one-cell obstacle); the difference of the two finds it again.
+bgx::Polygon cut_to(const bgx::Polygon& kept, const bgx::Polygon& exact) {
+  bgx::MultiPolygon outside;
+  bg::difference(kept, exact, outside);
+  if (outside.empty()) return kept;
+  bgx::MultiPolygon rest;
+  bg::difference(kept, outside, rest);
+  return rest.empty() ? kept : largest_piece(rest);
+}
+
+// The simplification of `input` (rings simplified one by one, with or without straight
+// walls), placed; nullopt when the pieces could not be put together inside `exact` (the
+// placed input).
+std::optional<InsideSimplification> assemble(const bgx::Polygon& input, const bgx::Polygon& exact, double tolerance,
+                                             bool straighten, const std::function<bgx::Ring(const bgx::Ring&)>& placed) {
   InsideSimplification result;
-  result.polygon = polygon;
-  if (!(tolerance > 0.0)) return result;
-  const bgx::Polygon exact = bgx::to_boost(polygon);
   const double exact_area = bg::area(exact);
-
   bgx::Polygon simplified;
-  simplified.outer() = simplify_ring(exact.outer(), tolerance, false);
-  for (const bgx::Ring& hole : exact.inners()) simplified.inners().push_back(simplify_ring(hole, tolerance, true));
+  simplified.outer() = placed(simplify_ring(input.outer(), tolerance, false, straighten));
+  for (const bgx::Ring& hole : input.inners())
+    simplified.inners().push_back(placed(simplify_ring(hole, tolerance, true, straighten)));
 
   // Usually the rings fit together and lie inside the input (checked: covered_by is far
   // cheaper than an intersection). Otherwise a chord crossed another ring or a grown hole
@@ -126,18 +176,46 @@ InsideSimplification simplify_inside(const Polygon& polygon, double tolerance) {
   bg::difference(outer_only, obstacles, shrunk);
   bgx::MultiPolygon pieces;
   bg::intersection(shrunk, exact, pieces);
-  if (pieces.empty()) return result;  // nothing sensible left: keep the exact polygon
-  std::size_t largest = 0;
-  for (std::size_t i = 1; i < pieces.size(); ++i)
-    if (bg::area(pieces[i]) > bg::area(pieces[largest])) largest = i;
-  bgx::Polygon kept = pieces[largest];
-  bg::correct(kept);
-  if (!bg::is_valid(kept)) return result;  // keep the exact polygon
+  if (pieces.empty()) return std::nullopt;
+  bgx::Polygon kept = largest_piece(pieces);
+  if (!inside(kept, exact)) kept = cut_to(kept, exact);
+  // Set operations on rings that cross each other many times can go wrong: the result is
+  // kept only when it is valid and inside the input (covered_by, or else, for vertices a
+  // rounding off the input's rings, a difference of negligible area).
+  if (!bg::is_valid(kept) || !inside(kept, exact)) return std::nullopt;
   result.polygon = bgx::from_boost(kept);
   result.pieces_dropped = static_cast<int>(pieces.size()) - 1;
   result.dropped_area = area_of(pieces) - bg::area(kept);
   result.area_removed = std::max(0.0, exact_area - bg::area(kept));
   return result;
+}
+
+}  // namespace
+
+
+InsideSimplification simplify_inside(const Polygon& polygon, double tolerance,
+                                     const std::function<Vec2(const Vec2&)>& place) {
+  const auto placed = [&](const bgx::Ring& ring) {
+    bgx::Ring out;
+    for (const bgx::Point& p : ring) out.push_back(bgx::to_point(place(bgx::to_vec(p))));
+    return out;
+  };
+  const bgx::Polygon input = bgx::to_boost(polygon);
+  bgx::Polygon exact;
+  exact.outer() = placed(input.outer());
+  for (const bgx::Ring& hole : input.inners()) exact.inners().push_back(placed(hole));
+  InsideSimplification result;
+  result.polygon = bgx::from_boost(exact);
+  if (!(tolerance > 0.0)) return result;
+  // Straight walls first; where their rings do not fit together, Douglas-Peucker alone; else
+  // the exact polygon.
+  for (const bool straighten : {true, false})
+    if (std::optional<InsideSimplification> s = assemble(input, exact, tolerance, straighten, placed)) return *s;
+  return result;
+}
+
+InsideSimplification simplify_inside(const Polygon& polygon, double tolerance) {
+  return simplify_inside(polygon, tolerance, [](const Vec2& v) { return v; });
 }
 
 }  // namespace surecover::io

@@ -4,6 +4,8 @@
 
 #include "planner/geometry/polygon.h"
 
+#include <functional>
+
 namespace surecover::io {
 
 struct InsideSimplification {
@@ -14,15 +16,22 @@ struct InsideSimplification {
 };
 
 // `polygon` must be valid with its outer ring counter-clockwise and holes clockwise (free
-// space on the left of every ring, as trace_component gives). Each ring is simplified by
+// space on the left of every ring, as trace_component gives). Each ring gets straight walls
+// (straighten_ring) where that gives up free space only, else is simplified by
 // Douglas-Peucker made one-sided: a chord is accepted only when every vertex it skips lies
 // within `tolerance` of it and on its obstacle side, so chords run through free space and
 // cut off free area only (holes can only grow, the outer ring only shrink). The rings are
-// then put together again with Boost.Geometry (intersection with the input as a safety
-// net, which also settles chords crossing other rings), and a ring whose simplification is
-// not simple is kept as it was. Every removed point lies within `tolerance` of the input's
-// boundary, except pieces cut off through passages narrower than about 2 * tolerance, which
-// are dropped (pieces_dropped, dropped_area). tolerance <= 0 returns the input unchanged.
+// then mapped by `place` (a similarity: grid cells to metres) and put together again with
+// Boost.Geometry in the mapped coordinates, the ones the planner gets (intersection with
+// the mapped input as a safety net, which also settles chords crossing other rings); a
+// ring whose simplification is not simple is kept as it was. The one-sided tests run in
+// the input's own coordinates (exact on a grid). Every removed point lies within
+// `tolerance` of the input's boundary, except pieces cut off through passages narrower than
+// about 2 * tolerance, which are dropped (pieces_dropped, dropped_area). tolerance <= 0
+// returns the mapped input. Areas are in mapped units.
+InsideSimplification simplify_inside(const Polygon& polygon, double tolerance,
+                                     const std::function<Vec2(const Vec2&)>& place);
+// The same in the input's coordinates.
 InsideSimplification simplify_inside(const Polygon& polygon, double tolerance);
 
 }  // namespace surecover::io

@@ -54,7 +54,7 @@ TEST(ImportCommand, RosMapToWktAndYamlReadBackTheSame) {
   ASSERT_EQ(wkt.exit_code, 0) << wkt.err;
   EXPECT_TRUE(wkt.err.empty()) << wkt.err;
   for (const char* w : {"ROS map_server map 'lse_arena'", "80 x 60 cells of 0.05 m", "components", "holes",
-                        "traced along cell edges", "simplified (tolerance 0.05 m", "m^2", "-> "})
+                        "traced along cell edges", "straightened and simplified (tolerance 0.05 m", "m^2", "-> "})
     EXPECT_TRUE(contains(wkt.out, w)) << "'" << w << "' not in: " << wkt.out;
   const Outcome yaml = run({"import", input, "--out", (dir / "arena.yaml").string(), "--simplify", "0"}, dir);
   ASSERT_EQ(yaml.exit_code, 0) << yaml.err;

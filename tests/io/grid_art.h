@@ -46,7 +46,10 @@ inline bool strictly_inside(const Polygon& p, const Vec2& x) {
 }
 
 // Number of obstacle (not free) cells of `grid` whose centre lies inside `p` (metres).
-inline std::size_t obstacle_centres_inside(const io::OccupancyGrid& grid, const Polygon& p) {
+// Points of obstacle (or unknown) cells strictly inside `p`: a lattice of per_side x per_side
+// points at the centres of each cell's sub-squares (1: the cell centres). An oracle that needs
+// no set operation (Boost.Geometry's difference mis-measures some rings touching at a vertex).
+inline std::size_t obstacle_points_inside(const io::OccupancyGrid& grid, const Polygon& p, int per_side) {
   Vec2 lo = p.outer.front(), hi = p.outer.front();
   for (const Vec2& v : p.outer) {
     lo = lo.cwiseMin(v);
@@ -56,11 +59,18 @@ inline std::size_t obstacle_centres_inside(const io::OccupancyGrid& grid, const 
   for (int r = 0; r < grid.height; ++r)
     for (int c = 0; c < grid.width; ++c) {
       if (grid.is_free(c, r)) continue;
-      const Vec2 centre = grid.to_world(Vec2(c + 0.5, r + 0.5));
-      if (centre.x() < lo.x() || centre.y() < lo.y() || centre.x() > hi.x() || centre.y() > hi.y()) continue;
-      if (strictly_inside(p, centre)) ++count;
+      for (int i = 0; i < per_side; ++i)
+        for (int j = 0; j < per_side; ++j) {
+          const Vec2 point = grid.to_world(Vec2(c + (i + 0.5) / per_side, r + (j + 0.5) / per_side));
+          if (point.x() < lo.x() || point.y() < lo.y() || point.x() > hi.x() || point.y() > hi.y()) continue;
+          if (strictly_inside(p, point)) ++count;
+        }
     }
   return count;
+}
+
+inline std::size_t obstacle_centres_inside(const io::OccupancyGrid& grid, const Polygon& p) {
+  return obstacle_points_inside(grid, p, 1);
 }
 
 }  // namespace surecover::testing

@@ -215,10 +215,10 @@ TEST(GridImport, ObstaclesAreNeverDroppedEvenWhenSimplifying) {
     const io::GridImport r = io::import_grid(g, options(tolerance, 0.06));
     EXPECT_EQ(testing::obstacle_centres_inside(g, r.polygon), 0u) << tolerance;
     EXPECT_EQ(validity(r.polygon), "Geometry is valid") << tolerance;
-    if (tolerance == 0.0) {
-      EXPECT_EQ(r.polygon.holes.size(), 3u);  // holes may merge when grown
-    }
   }
+  // Exact cells and a robot small enough to pass between every speck and the walls: each
+  // obstacle speck is its own hole (with 0.06 m they join the wall they cannot be passed by).
+  EXPECT_EQ(io::import_grid(g, options(0.0, 0.02)).polygon.holes.size(), 3u);
 }
 
 // A staircase (a wall at 45 degrees) is straightened by cutting free space only.
@@ -248,7 +248,8 @@ TEST(InsideSimplify, StaircaseLosesAtMostTheToleranceBandAndAddsNothing) {
 }
 
 // Property test on random grids: every component traces to a valid polygon of exactly its
-// cells' area containing no obstacle centre; its simplification stays inside and valid.
+// cells' area containing no obstacle centre; its simplification stays valid and
+// inside (no point of an obstacle cell's 8 x 8 lattice in it).
 TEST(GridTrace, RandomGridsTraceToValidPolygons) {
   std::uint32_t state = 12345;
   const auto next = [&] {
@@ -273,8 +274,8 @@ TEST(GridTrace, RandomGridsTraceToValidPolygons) {
       if (c.components[id].cells < 20) continue;
       const io::InsideSimplification s = io::simplify_inside(p, 1.5);
       ASSERT_TRUE(valid(s.polygon)) << "trial " << trial << " component " << id;
-      EXPECT_LE(area_outside(s.polygon, p), 1e-9);
-      EXPECT_EQ(testing::obstacle_centres_inside(g, s.polygon), 0u);
+      EXPECT_LE(area(s.polygon), area(p) + 1e-9);
+      EXPECT_EQ(testing::obstacle_points_inside(g, s.polygon, 8), 0u) << "trial " << trial << " component " << id;
     }
   }
   EXPECT_GT(polygons, 200);

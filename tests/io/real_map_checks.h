@@ -72,7 +72,10 @@ inline void check_real_map(const std::string& file, const io::OccupancyGrid& gri
   std::string reason;
   EXPECT_TRUE(boost::geometry::is_valid(bgx::to_boost(env.polygon()), reason)) << reason;
   EXPECT_LE(env.area(), g.free_area * (1 + 1e-12)) << "simplification added area";
-  EXPECT_GE(env.area(), 0.98 * g.free_area) << "more than 2 % of the free cells' area lost";
+  // Free space no position of the robot reaches is cut on purpose (reachable_region); of the
+  // rest, straightening and simplification may give up at most 3 %.
+  EXPECT_LE(g.unreachable_area, g.free_area - env.area() + 1e-9);
+  EXPECT_GE(env.area(), 0.97 * (g.free_area - g.unreachable_area)) << "more than 3 % of the reachable free area lost";
   EXPECT_EQ(obstacle_centres_inside(grid, env.polygon()), 0u);
 
   PlannerOptions po;

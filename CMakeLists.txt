@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(surecover VERSION 0.1.0 LANGUAGES CXX)
 
 # Purpose: top-level build. Targets are split by dependency (see docs/ARCHITECTURE.md):
-#   surecover_planner  Boost.Geometry, Clipper (many-polygon union), Eigen; no I/O
+#   surecover_planner  Boost.Geometry, Clipper (many-polygon union), Eigen, LEMON (tour router); no I/O
 #   surecover_sim      independent disk simulator, no planner code
 #   surecover_io       readers/writers (yaml-cpp, nlohmann-json) around the planner
 #   surecover_batch    batch runner: configs, jobs, run folders, tables (OpenSSL for hashes)
@@ -35,6 +35,7 @@ find_package(PNG REQUIRED)                  # map import: PNG images of ROS maps
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NETPBM REQUIRED IMPORTED_TARGET netpbm)  # map import: PGM images of ROS maps
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)  # planner: union of many regions
+find_package(lemon CONFIG REQUIRED)         # planner: min-cost flow, shortest paths, Euler tours (tour router)
 
 include(cmake/SurecoverTargets.cmake)
 

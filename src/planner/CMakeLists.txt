@@ -1,4 +1,4 @@
-# The planner library: Boost.Geometry, Clipper and Eigen only, no I/O, no rendering.
+# The planner library: Boost.Geometry, Clipper, Eigen and LEMON only, no I/O, no rendering.
 surecover_library(surecover_planner
   SOURCES
     geometry/vec2.cpp
@@ -12,6 +12,7 @@ surecover_library(surecover_planner
     coverage/stadium.cpp
     coverage/step_region.cpp
     coverage/coverage_grid.cpp
+    coverage/coverage_counts.cpp
     coverage/certainly_covered.cpp
     coverage/envelope.cpp
     coverage/region_union.cpp
@@ -19,9 +20,25 @@ surecover_library(surecover_planner
     graph/layers.cpp
     graph/heading_interval.cpp
     graph/segment_graph.cpp
+    graph/adaptive_nodes.cpp
+    graph/graph_builder.cpp
+    plan/conditioned_map.cpp
+    plan/components.cpp
+    plan/start_choice.cpp
+    plan/edge_regions.cpp
     plan/reachability.cpp
+    plan/scan_ahead.cpp
     plan/forays.cpp
+    plan/route.cpp
+    plan/route_paper.cpp
+    plan/route_tour.cpp
+    plan/lemon_graphs.cpp
+    plan/coverage_curve.cpp
     plan/planner.cpp
     plan/resource_usage.cpp
   PUBLIC_DEPS Eigen3::Eigen Boost::headers Threads::Threads
-  PRIVATE_DEPS PkgConfig::POLYCLIPPING)
+  PRIVATE_DEPS PkgConfig::POLYCLIPPING ${LEMON_LIBRARIES})
+target_include_directories(surecover_planner SYSTEM PRIVATE ${LEMON_INCLUDE_DIRS})
+# LEMON 1.3's maps use std::allocator::construct, removed in C++20: its one bridge file is
+# built as C++17 (plan/lemon_graphs.h).
+set_source_files_properties(plan/lemon_graphs.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")

@@ -27,14 +27,20 @@ void expect_same_plan(const PlanResult& a, const PlanResult& b) {
   EXPECT_NEAR(a.ccr_area, b.ccr_area, 1e-6 * a.free_area);
 }
 
-TEST(Planner, ReferenceVariantGivesTheSamePlanAndRegion) {
+TEST(Planner, ReferenceVariantGivesThePaperPipelinesPlanAndRegion) {
   for (const auto& [map, theta] : {std::pair{"maps/small/square.yaml", 1.0},
                                    std::pair{"maps/small/l_shape.yaml", 2.0},
                                    std::pair{"maps/small/two_rooms_door.yaml", 1.5}}) {
     PlannerOptions options;
     options.theta_max = theta * kDeg;
+    options.graph.kind = GraphKind::kPaper;
+    options.route.router = RouterKind::kPaper;
     const Environment env = load(map);
     const PlanResult fast = plan_coverage(env, options);
+    EXPECT_EQ(fast.graph, GraphKind::kPaper);
+    EXPECT_EQ(fast.router, RouterKind::kPaper);
+    options.graph.kind = GraphKind::kAdaptive;  // --reference overrides both
+    options.route.router = RouterKind::kTour;
     options.reference = true;
     const PlanResult reference = plan_coverage(env, options);
     SCOPED_TRACE(map);
@@ -116,7 +122,7 @@ TEST(Planner, RejectsBadOptionsAndEmptyC) {
   radius.robot_radius = -1;
   EXPECT_THROW(plan_coverage(env, radius), std::invalid_argument);
   PlannerOptions layers;
-  layers.layers = {{0.0, 1.0}};
+  layers.graph.layers = {{0.0, 1.0}};
   EXPECT_THROW(plan_coverage(env, layers), std::invalid_argument);
   EXPECT_THROW(plan_coverage(load("maps/small/too_narrow.yaml"), PlannerOptions{}), GeometryError);
 }

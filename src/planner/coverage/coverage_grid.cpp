@@ -73,6 +73,13 @@ void CoverageGrid::update_full(long b, long w) {
   store(full_[static_cast<std::size_t>(b * words_per_row_ + w)], static_cast<std::uint8_t>(all == ~0ULL ? 1 : 0));
 }
 
+void CoverageGrid::clear() {
+  std::fill(bits_.begin(), bits_.end(), 0);
+  for (long b = 0; b * kBandRows < rows_; ++b)
+    for (long w = 0; w < words_per_row_; ++w) update_full(b, w);
+  covered_ = 0;
+}
+
 bool CoverageGrid::columns(double lo, double hi, long& first, long& last) const {
   // centre of column i: origin.x + (i + 0.5) * spacing
   first = std::max(0L, static_cast<long>(std::ceil((lo - origin_.x()) / spacing_ - 0.5)));
@@ -142,6 +149,67 @@ std::size_t CoverageGrid::count_uncovered(const StepRegion& region, std::size_t 
     return count < enough;
   });
   return count;
+}
+
+CoverageGrid::SampleRows CoverageGrid::rows_of(const StepRegion& region) const {
+  SampleRows out;
+  long next = -1;  // the row after the last one written
+  for_each_row(region, false, [&](long r, long c0, long c1) {
+    if (next < 0) out.first_row = next = r;
+    for (; next < r; ++next) {  // rows the region misses inside its extent
+      out.c0.push_back(1);
+      out.c1.push_back(0);
+    }
+    out.c0.push_back(static_cast<std::int32_t>(c0));
+    out.c1.push_back(static_cast<std::int32_t>(c1));
+    ++next;
+    return true;
+  });
+  return out;
+}
+
+std::size_t CoverageGrid::count_uncovered(const SampleRows& rows, std::size_t enough) const {
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < rows.c0.size() && count < enough; ++i) {
+    const long c0 = rows.c0[i], c1 = rows.c1[i];
+    if (c0 > c1) continue;
+    const long r = rows.first_row + static_cast<long>(i);
+    const std::uint64_t* row = bits_.data() + r * words_per_row_;
+    const std::uint64_t* out = outside_.data() + r * words_per_row_;
+    for (long w = c0 / 64; w <= c1 / 64; ++w) {
+      const std::uint64_t mask = word_mask(w, c0, c1);
+      count += static_cast<std::size_t>(std::popcount(~(load(row[w]) | out[w]) & mask));
+    }
+  }
+  return count;
+}
+
+void CoverageGrid::mark(const SampleRows& rows) {
+  long band = -1, w_lo = 0, w_hi = -1;  // words touched in the current band
+  const auto update_band = [&] {
+    for (long w = w_lo; w <= w_hi; ++w) update_full(band, w);
+  };
+  for (std::size_t i = 0; i < rows.c0.size(); ++i) {
+    const long c0 = rows.c0[i], c1 = rows.c1[i];
+    if (c0 > c1) continue;
+    const long r = rows.first_row + static_cast<long>(i);
+    std::uint64_t* row = bits_.data() + r * words_per_row_;
+    for (long w = c0 / 64; w <= c1 / 64; ++w) {
+      const std::uint64_t mask = word_mask(w, c0, c1);
+      covered_ += static_cast<std::size_t>(std::popcount(~row[w] & mask));
+      store(row[w], row[w] | mask);
+    }
+    if (r / kBandRows != band) {
+      if (band >= 0) update_band();
+      band = r / kBandRows;
+      w_lo = c0 / 64;
+      w_hi = c1 / 64;
+    } else {
+      w_lo = std::min(w_lo, c0 / 64);
+      w_hi = std::max(w_hi, c1 / 64);
+    }
+  }
+  if (band >= 0) update_band();
 }
 
 void CoverageGrid::mark(const StepRegion& region) {

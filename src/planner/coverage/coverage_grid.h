@@ -21,6 +21,17 @@ class CoverageGrid {
   CoverageGrid(const Environment& w, double spacing);
 
   double spacing() const { return spacing_; }
+
+  // The sample columns of a region, row by row: row first_row + i holds columns
+  // [c0[i], c1[i]] (none when c0[i] > c1[i]). Worked out once, counted and marked many times
+  // without the region's geometry.
+  struct SampleRows {
+    long first_row = 0;
+    std::vector<std::int32_t> c0, c1;
+  };
+  SampleRows rows_of(const StepRegion& region) const;
+  std::size_t count_uncovered(const SampleRows& rows, std::size_t enough) const;
+  void mark(const SampleRows& rows);
   // Number of uncovered sample points (inside W) in the region; counting stops at `enough`.
   std::size_t count_uncovered(const StepRegion& region, std::size_t enough) const;
   // Marks the sample points inside the region as covered. count_uncovered may run on other
@@ -29,6 +40,8 @@ class CoverageGrid {
   // mark, and "fewer than `enough`" stays true once found.
   void mark(const StepRegion& region);
   std::size_t covered() const { return covered_; }
+  // Every sample uncovered again (as constructed).
+  void clear();
 
  private:
   // Cell columns [first, last] whose centres lie in [lo, hi], clamped; false if none.

@@ -14,4 +14,8 @@ bool CoverageTracker::adds_coverage(const StepRegion& step) const {
   return grid_.count_uncovered(step, enough_) >= enough_;
 }
 
+std::size_t CoverageTracker::new_samples(const StepRegion& step, std::size_t enough) const {
+  return grid_.count_uncovered(step, enough);
+}
+
 }  // namespace surecover

@@ -14,6 +14,16 @@ class CoverageTracker {
   CoverageTracker(double min_gain, CoverageGrid grid);
 
   bool adds_coverage(const StepRegion& step) const;
+  // Uncovered sample points inside W in the region, counting stops at `enough`.
+  std::size_t new_samples(const StepRegion& step, std::size_t enough) const;
+  // The same for a region's sample rows worked out before (CoverageGrid::rows_of).
+  CoverageGrid::SampleRows rows_of(const StepRegion& step) const { return grid_.rows_of(step); }
+  std::size_t new_samples(const CoverageGrid::SampleRows& rows, std::size_t enough) const {
+    return grid_.count_uncovered(rows, enough);
+  }
+  void add(const CoverageGrid::SampleRows& rows) { grid_.mark(rows); }
+  // Sample points a region must add to add coverage (more than min_gain m^2).
+  std::size_t enough() const { return enough_; }
   // Records a crossed step: its sample points are covered from now on.
   void add(const StepRegion& step) { grid_.mark(step); }
   // Sample points covered so far (x spacing^2: an estimate of the CCR's area).

@@ -270,6 +270,7 @@ SegmentGraph SegmentGraph::build(const RayShooter& rays, std::vector<Node> nodes
   std::atomic<std::size_t> next_node{0};
   const auto worker = [&] {
     for (std::size_t i = next_node++; i < n_nodes; i = next_node++) {
+      if (i % std::max<std::size_t>(1, options.source_stride) != 0) continue;
       const StateSegment from = graph.state_of(static_cast<int>(i), cs);
       const auto id = static_cast<std::int32_t>(i);
       per_node[i] = by_rays ? graph.edges_to(rays, from, id, options.theta_max,

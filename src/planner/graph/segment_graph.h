@@ -32,6 +32,9 @@ struct GraphOptions {
   double theta_max = 0.0;  // radians, in (0, pi/2)
   int threads = 1;         // edge construction threads; the result does not depend on it
   TargetSearch targets = TargetSearch::kAuto;
+  // Edges only from every source_stride-th node (a sample, to estimate the size of the
+  // whole graph); 1: every node.
+  std::size_t source_stride = 1;
 };
 
 class SegmentGraph {

@@ -14,6 +14,7 @@ struct ForayPlan {
   std::vector<std::size_t> steps;    // edge indices in execution order
   std::vector<std::size_t> crossed;  // distinct edges crossed, in order of first crossing:
                                      // the CCR is the union of their Theorem-1 regions
+  std::vector<std::size_t> covered;  // the tracker's covered samples after each of `crossed`
   int forays = 0;
 };
 

@@ -1,23 +1,18 @@
-// Purpose: plan_coverage: C-space, graph, start choice, forays, union, envelope.
+// Purpose: plan_coverage: the pipeline of stages (conditioned map, graph, edge regions,
+// route), then the certainly covered region, the steps, their lengths and the envelope.
 #include "planner/plan/planner.h"
 
-#include "planner/coverage/certainly_covered.h"
-#include "planner/coverage/coverage_tracker.h"
 #include "planner/coverage/envelope.h"
-#include "planner/coverage/region_union.h"
-#include "planner/cspace/ray_shooter.h"
-#include "planner/graph/segment_graph.h"
-#include "planner/plan/forays.h"
-#include "planner/plan/reachability.h"
+#include "planner/plan/conditioned_map.h"
+#include "planner/plan/coverage_curve.h"
 #include "planner/plan/resource_usage.h"
+#include "planner/plan/route_paper.h"
+#include "planner/plan/route_tour.h"
 
-#include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
-#include <thread>
 
 namespace surecover {
 namespace {
@@ -28,33 +23,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Where a point lies on dC: the nearest primitive and the snapped point.
-struct BoundaryPoint {
-  StateSegment state;  // p == q == the snapped point
-  double distance = 0.0;
-};
-
-BoundaryPoint locate_on_boundary(const ConfigurationSpace& cs, const Vec2& x) {
-  BoundaryPoint best;
-  best.distance = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < cs.faces().size(); ++i) {
-    const Face& f = cs.faces()[i];
-    const double t = std::clamp((x - f.a).dot(f.b - f.a) / (f.b - f.a).squaredNorm(), 0.0, 1.0);
-    const Vec2 y = f.a + t * (f.b - f.a);
-    const double d = (x - y).norm();
-    if (d < best.distance) best = {{y, y, f.inward_normal(), static_cast<int>(i)}, d};
-  }
-  for (const Arc& a : cs.arcs()) {
-    const double angle = angle_of(x - a.centre);
-    Vec2 y;
-    if (a.contains_angle(angle, 0.0)) y = a.point_at(angle);
-    else y = (x - a.first()).norm() < (x - a.last()).norm() ? a.first() : a.last();
-    const double d = (x - y).norm();
-    if (d < best.distance) best = {{y, y, (y - a.centre).normalized(), -1}, d};
-  }
-  return best;
-}
-
 }  // namespace
 
 void validate_options(const PlannerOptions& o) {
@@ -62,11 +30,8 @@ void validate_options(const PlannerOptions& o) {
     throw std::invalid_argument("robot radius must be a positive number of metres");
   if (!(o.theta_max > 0.0) || !(o.theta_max < std::numbers::pi / 2))
     throw std::invalid_argument("theta_max must be in (0, 90) degrees");
-  if (o.layers.empty()) throw std::invalid_argument("layers must not be empty");
-  for (const Layer& l : o.layers)
-    if (!(l.length > 0.0) || !(l.max_offset > 0.0) || !std::isfinite(l.length) ||
-        !std::isfinite(l.max_offset))
-      throw std::invalid_argument("layer length and max offset must be positive");
+  validate_graph_settings(o.graph);
+  validate_route_settings(o.route);
   if (!(o.min_gain >= 0.0) || !std::isfinite(o.min_gain))
     throw std::invalid_argument("min_gain must be >= 0");
   if (!(o.coverage_grid > 0.0) || !std::isfinite(o.coverage_grid))
@@ -77,6 +42,10 @@ void validate_options(const PlannerOptions& o) {
     throw std::invalid_argument("start must be finite");
 }
 
+GraphKind effective_graph(const PlannerOptions& o) { return o.reference ? GraphKind::kPaper : o.graph.kind; }
+
+RouterKind effective_router(const PlannerOptions& o) { return o.reference ? RouterKind::kPaper : o.route.router; }
+
 PlanResult plan_coverage(const Environment& environment, const PlannerOptions& options) {
   validate_options(options);
   const auto t_total = Clock::now();
@@ -84,203 +53,135 @@ PlanResult plan_coverage(const Environment& environment, const PlannerOptions& o
   result.free_area = environment.area();
   const double rho = options.robot_radius;
   const double theta = options.theta_max;
+  const auto phase_done = [&](const char* phase, Clock::time_point t0) {
+    result.timings_s[phase] = seconds_since(t0);
+    result.peak_rss_mib[phase] = peak_rss_mib();
+  };
 
+  // Stage 1: C and its ray shooter.
   auto t0 = Clock::now();
-  const ConfigurationSpace cs = ConfigurationSpace::build(environment, rho);
-  const RayShooter rays(cs);
+  const ConditionedMap map(environment, rho);
+  const ConfigurationSpace& cs = map.cspace();
   result.cspace_area = cs.area();
   result.cspace_faces = cs.faces().size();
   result.cspace_arcs = cs.arcs().size();
   result.cspace_components = cs.component_count();
-  result.timings_s["cspace"] = seconds_since(t0);
-  result.peak_rss_mib["cspace"] = peak_rss_mib();
+  phase_done("cspace", t0);
 
+  // Stage 2: the segment graph.
   t0 = Clock::now();
-  const SegmentGraph graph =
-      SegmentGraph::build(rays, place_layers(cs, options.layers), {theta, options.threads});
+  GraphSettings graph_settings = options.graph;
+  graph_settings.kind = result.graph = effective_graph(options);
+  const SegmentGraph graph = build_graph(map.rays(), graph_settings, theta, options.threads, &result.graph_report);
   result.nodes = graph.nodes().size();
   result.edges = graph.edges().size();
-  result.timings_s["graph"] = seconds_since(t0);
-  result.peak_rss_mib["graph"] = peak_rss_mib();
+  phase_done("graph", t0);
 
-  // Theorem-1 region of an edge, rebuilt on demand from the source node and landing.
-  const auto step_of = [&](std::size_t e) {
-    const Edge& edge = graph.edges()[e];
-    const Node& from = graph.nodes()[static_cast<std::size_t>(edge.source)];
-    return StepRegion{from.p, from.q, edge.p, edge.q, rho};
-  };
-  const auto new_tracker = [&] {
-    return CoverageTracker(options.min_gain, CoverageGrid(environment, options.coverage_grid));
-  };
+  // Stage 3: edge regions, components and the start.
+  t0 = Clock::now();
+  const EdgeRegions regions(graph, rho);
+  const GraphComponents components(graph);
+  const StartChoice start = choose_start(map, graph, components, options.start, theta, options.start_candidates);
+  result.start_rule = start.rule;
+  phase_done("start", t0);
 
+  // Stage 4: the route.
   t0 = Clock::now();
-  int scc_count = 0;
-  const std::vector<int> scc = strongly_connected_components(graph, &scc_count);
-  std::vector<std::size_t> scc_size(static_cast<std::size_t>(scc_count), 0);
-  std::vector<int> scc_first(static_cast<std::size_t>(scc_count), -1);
-  for (std::size_t v = 0; v < scc.size(); ++v) {
-    const auto c = static_cast<std::size_t>(scc[v]);
-    if (scc_size[c]++ == 0) scc_first[c] = static_cast<int>(v);
+  const RouteInputs inputs{map,
+                           graph,
+                           components,
+                           regions,
+                           start,
+                           [&] { return make_coverage_tracker(environment, options.min_gain, options.coverage_grid); },
+                           theta,
+                           options.coverage_grid,
+                           options.threads};
+  result.router = effective_router(options);
+  const Route route = result.router == RouterKind::kPaper ? route_paper(inputs, options.reference)
+                                                          : route_tour(inputs, options.route);
+  result.start_node = route.start_node;
+  result.forays = result.router == RouterKind::kPaper ? route.forays : 0;
+  result.chosen_edges = result.router == RouterKind::kTour ? static_cast<std::size_t>(route.forays) : 0;
+  result.components_visited = route.components.size();
+  if (result.router == RouterKind::kPaper) {
+    result.timings_s["all_pairs"] = route.all_pairs_s;
+    result.peak_rss_mib["all_pairs"] = peak_rss_mib();
   }
-  const auto larger_component = [&](int a, int b) {  // by size, then lower first node
-    const auto ca = static_cast<std::size_t>(scc[static_cast<std::size_t>(a)]);
-    const auto cb = static_cast<std::size_t>(scc[static_cast<std::size_t>(b)]);
-    if (scc_size[ca] != scc_size[cb]) return scc_size[ca] > scc_size[cb];
-    return a < b;
-  };
-  std::vector<int> start_nodes;          // candidates for the foray start node
-  std::optional<Edge> first_step;        // a step from a known start that lies on no node
-  std::optional<StateSegment> start_state;
-  if (options.start) {
-    const BoundaryPoint at = locate_on_boundary(cs, *options.start);
-    if (at.distance > 1e-6) {
-      throw GeometryError("start (" + std::to_string(options.start->x()) + ", " +
-                          std::to_string(options.start->y()) +
-                          ") is not on the boundary of C: it is " + std::to_string(at.distance) +
-                          " m from it (the robot centre must touch a wall, rho = " +
-                          std::to_string(rho) + " m)");
-    }
-    start_state = at.state;
-    result.start = at.state.p;
-    std::vector<int> containing;
-    if (at.state.face >= 0) {
-      for (std::size_t v = 0; v < graph.nodes().size(); ++v) {
-        const Node& n = graph.nodes()[v];
-        if (n.face != at.state.face) continue;
-        const double s = cs.faces()[static_cast<std::size_t>(n.face)].unit().dot(result.start - cs.faces()[static_cast<std::size_t>(n.face)].a);
-        if (s >= n.start - cs.tolerance() && s <= n.start + (n.q - n.p).norm() + cs.tolerance())
-          containing.push_back(static_cast<int>(v));
-      }
-    }
-    if (!containing.empty()) {
-      std::sort(containing.begin(), containing.end(), larger_component);
-      start_nodes = {containing.front()};
-      result.start_rule = "given start; node containing it in the largest strongly connected component";
-    } else {
-      std::vector<Edge> out = graph.edges_from(rays, *start_state, -1, theta);
-      if (!out.empty()) {
-        const auto best = std::min_element(out.begin(), out.end(), [&](const Edge& a, const Edge& b) {
-          return larger_component(a.target, b.target);
-        });
-        first_step = *best;
-        start_nodes = {best->target};
-        result.start_rule = "given start on no node; first step into the largest reachable strongly connected component";
-      } else {
-        result.start_rule = "given start on no node and no safe action leaves it: stuck";
-      }
-    }
-  } else {
-    std::vector<int> order;
-    for (int c = 0; c < scc_count; ++c)
-      if (scc_size[static_cast<std::size_t>(c)] >= 2) order.push_back(scc_first[static_cast<std::size_t>(c)]);
-    std::sort(order.begin(), order.end(), larger_component);
-    for (const int v : order) {
-      if (static_cast<int>(start_nodes.size()) >= std::max(1, options.start_candidates)) break;
-      const std::size_t size = scc_size[static_cast<std::size_t>(scc[static_cast<std::size_t>(v)])];
-      const std::size_t largest = scc_size[static_cast<std::size_t>(scc[static_cast<std::size_t>(order.front())])];
-      if (4 * size < largest) break;
-      start_nodes.push_back(v);
-    }
-    result.start_rule = start_nodes.empty()
-        ? "no cycle in the graph: empty plan"
-        : "node of the strongly connected component with the largest certainly covered region, among the " +
-          std::to_string(start_nodes.size()) + " largest";
-  }
-  result.timings_s["start"] = seconds_since(t0);
-  result.peak_rss_mib["start"] = peak_rss_mib();
-
-  // Forays from each candidate start node; keep the one covering the most.
-  t0 = Clock::now();
-  std::vector<int> hops;
-  if (options.reference && !start_nodes.empty()) hops = floyd_warshall(graph);
-  result.timings_s["all_pairs"] = seconds_since(t0);
-  result.peak_rss_mib["all_pairs"] = peak_rss_mib();
-  // Forays from each candidate start node; keep the one covering the most sample points.
-  t0 = Clock::now();
-  std::optional<ForayPlan> best_plan;
-  std::size_t best_samples = 0;
-  for (const int s : start_nodes) {
-    const Reachability reach = options.reference ? Reachability::from_matrix(graph, hops, s)
-                                                 : Reachability::by_search(graph, s);
-    CoverageTracker tracker = new_tracker();
-    if (first_step) tracker.add({start_state->p, start_state->q, first_step->p, first_step->q, rho});
-    ForayPlan plan = plan_forays(graph, reach, step_of, tracker, options.threads);
-    if (!best_plan || tracker.covered_samples() > best_samples) {
-      best_samples = tracker.covered_samples();
-      best_plan = std::move(plan);
-      result.start_node = s;
-    }
-  }
-  result.timings_s["forays"] = seconds_since(t0);
-  result.peak_rss_mib["forays"] = peak_rss_mib();
+  phase_done(result.router == RouterKind::kPaper ? "forays" : "route", t0);
 
   // The CCR: exact union of the inscribed Theorem-1 polygons of every crossed step, built
-  // in parallel (each in its own slot: the order, and so the union, is deterministic).
+  // with radius rho - margin: the union (Boost.Geometry 1.74 decides its turns on
+  // coordinates rescaled to integers) and the convex clip (one rounding per new vertex) may
+  // each move a boundary outward by about 1e-7 x the map's size; a margin ten times that
+  // keeps the CCR inside the true union whatever they do.
   t0 = Clock::now();
-  std::vector<std::pair<StepRegion, int>> crossed;  // region, and -1 or the edge index
-  if (first_step) crossed.push_back({{start_state->p, start_state->q, first_step->p, first_step->q, rho}, -1});
-  if (best_plan)
-    for (const std::size_t e : best_plan->crossed) crossed.push_back({step_of(e), static_cast<int>(e)});
-  std::vector<MultiPolygon> polygons(crossed.size());
-  // The polygons are built with radius rho - margin: the union (Boost.Geometry 1.74 decides
-  // its turns on coordinates rescaled to integers) and the convex clip (one rounding per
-  // new vertex) may each move a boundary outward by about 1e-7 x the map's size; a margin
-  // ten times that keeps the CCR inside the true union whatever they do.
-  const double margin = kRegionMarginPerSize * environment.scale();
-  const double region_rho = rho - margin;
-  {
-    std::atomic<std::size_t> next{0};
-    const auto work = [&] {
-      for (std::size_t i = next++; i < crossed.size(); i = next++) {
-        const StepRegion& r = crossed[i].first;
-        polygons[i] = certainly_covered(r.p, r.q, r.p2, r.q2, region_rho, options.points_per_circle);
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < options.threads; ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
-  }
-  result.regions_built = polygons.size();
-  result.ccr = options.reference ? union_accumulated(polygons) : union_all(polygons, options.threads);
+  std::vector<StepRegion> crossed;
+  if (start.first_step) crossed.push_back({start.state->p, start.state->q, start.first_step->p, start.first_step->q, rho});
+  for (const std::size_t e : route.crossed) crossed.push_back(regions(e));
+  const double region_rho = rho - kRegionMarginPerSize * environment.scale();
+  result.regions_built = crossed.size();
+  result.ccr = certainly_covered_union(crossed, region_rho, options.points_per_circle, options.reference, options.threads);
   result.ccr_area = area(result.ccr);
-  result.timings_s["union"] = seconds_since(t0);
-  result.peak_rss_mib["union"] = peak_rss_mib();
+  phase_done("union", t0);
 
   // Steps, the start state and the nominal path length.
   if (result.start_node >= 0) {
-    const std::size_t c = static_cast<std::size_t>(scc[static_cast<std::size_t>(result.start_node)]);
-    result.start_component_nodes = scc_size[c];
+    result.start_component_nodes = components.size_of_node(result.start_node);
     const Node& n = graph.nodes()[static_cast<std::size_t>(result.start_node)];
     if (!options.start) result.start = 0.5 * (n.p + n.q);
-  } else if (!options.start) {
+  }
+  if (start.state) {
+    result.start = start.state->p;
+  } else if (result.start_node < 0) {
     if (!graph.nodes().empty()) result.start = 0.5 * (graph.nodes()[0].p + graph.nodes()[0].q);
     else if (!cs.faces().empty()) result.start = 0.5 * (cs.faces()[0].a + cs.faces()[0].b);
     else result.start = cs.arcs()[0].first();
   }
-  if (first_step)
-    result.steps.push_back({first_step->u, start_state->p, start_state->q, first_step->p, first_step->q});
-  if (best_plan) {
-    result.forays = best_plan->forays;
-    for (const std::size_t e : best_plan->steps) {
-      const Edge& edge = graph.edges()[e];
-      const Node& from = graph.nodes()[static_cast<std::size_t>(edge.source)];
-      result.steps.push_back({edge.u, from.p, from.q, edge.p, edge.q});
+  std::vector<StepRegion> step_regions;
+  std::vector<bool> first_time;
+  std::vector<double> headings;
+  if (start.first_step) {
+    result.steps.push_back({start.first_step->u, start.state->p, start.state->q, start.first_step->p, start.first_step->q});
+    step_regions.push_back(crossed.front());
+    first_time.push_back(true);
+  }
+  std::vector<bool> seen(graph.edges().size(), false);
+  for (const std::size_t e : route.steps) {
+    const Edge& edge = graph.edges()[e];
+    const Node& from = graph.nodes()[static_cast<std::size_t>(edge.source)];
+    result.steps.push_back({edge.u, from.p, from.q, edge.p, edge.q});
+    step_regions.push_back(regions(e));
+    first_time.push_back(!seen[e]);
+    seen[e] = true;
+  }
+  for (const PlanStep& s : result.steps) headings.push_back(s.u);
+  const std::vector<double> lengths = nominal_step_lengths(map.rays(), result.start, headings);
+  for (const double l : lengths) result.plan_length += l;
+  // Coverage after each step, an estimate for the curve and length_to_90/99: the route's own
+  // tracker counts when it kept them, else the steps marked anew on samples twice as far apart.
+  std::vector<double> covered_after;
+  if (!route.covered.empty() && !start.first_step) {
+    const double sample = options.coverage_grid * options.coverage_grid;
+    std::size_t k = 0;  // crossed edges so far
+    for (std::size_t i = 0; i < result.steps.size(); ++i) {
+      if (first_time[i]) ++k;
+      covered_after.push_back(k == 0 ? 0.0 : static_cast<double>(route.covered[k - 1]) * sample);
     }
+  } else {
+    const double curve_grid = 2.0 * options.coverage_grid;
+    covered_after = covered_after_steps(make_coverage_tracker(environment, options.min_gain, curve_grid), step_regions,
+                                        first_time, curve_grid * curve_grid);
   }
-  Vec2 x = result.start;
-  for (const PlanStep& step : result.steps) {
-    const auto hit = rays.shoot(x, step.u);
-    if (!hit) break;
-    result.plan_length += hit->distance;
-    x = hit->point;
-  }
+  const CoverageProgress progress = coverage_progress(lengths, covered_after);
+  result.coverage_curve = progress.curve;
+  result.length_to_90 = progress.length_to_90;
+  result.length_to_99 = progress.length_to_99;
+  if (result.ccr_area > 0) result.lawnmower_ratio = result.plan_length / (result.ccr_area / (2.0 * rho));
 
   t0 = Clock::now();
   result.envelope = coverage_envelope(environment, rho, theta, options.envelope_points_per_circle);
   result.envelope_area = area(result.envelope);
-  result.timings_s["envelope"] = seconds_since(t0);
-  result.peak_rss_mib["envelope"] = peak_rss_mib();
+  phase_done("envelope", t0);
   result.coverage_ratio = result.ccr_area / result.free_area;
   result.timings_s["total"] = seconds_since(t_total);
   return result;

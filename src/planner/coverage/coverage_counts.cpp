@@ -1,0 +1,75 @@
+// Purpose: per-sample region counts over W.
+#include "planner/coverage/coverage_counts.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace surecover {
+
+CoverageCounts::CoverageCounts(const Environment& w, double spacing) : origin_(w.min_corner()), spacing_(spacing) {
+  const Vec2 extent = w.max_corner() - w.min_corner();
+  cols_ = std::max(1L, static_cast<long>(std::ceil(extent.x() / spacing)));
+  rows_ = std::max(1L, static_cast<long>(std::ceil(extent.y() / spacing)));
+  count_.assign(static_cast<std::size_t>(cols_ * rows_), 0);
+  inside_.assign(count_.size(), 0);
+  // Row by row, even-odd over every ring (the holes are outside).
+  std::vector<double> crossings;
+  for (long r = 0; r < rows_; ++r) {
+    const double y = origin_.y() + (static_cast<double>(r) + 0.5) * spacing_;
+    crossings.clear();
+    for (const WallEdge& e : w.edges())
+      if ((e.a.y() > y) != (e.b.y() > y))
+        crossings.push_back(e.a.x() + (y - e.a.y()) / (e.b.y() - e.a.y()) * (e.b.x() - e.a.x()));
+    std::sort(crossings.begin(), crossings.end());
+    std::size_t k = 0;
+    for (long c = 0; c < cols_; ++c) {
+      const double x = origin_.x() + (static_cast<double>(c) + 0.5) * spacing_;
+      while (k < crossings.size() && crossings[k] < x) ++k;
+      inside_[static_cast<std::size_t>(r * cols_ + c)] = k % 2 == 1 ? 1 : 0;
+    }
+  }
+}
+
+template <typename Fn>
+void CoverageCounts::for_each_sample_row(const StepRegion& region, Fn&& fn) const {
+  const auto [lo, hi] = region.bounds();
+  if (lo.x() > hi.x() || lo.y() > hi.y()) return;
+  const long r0 = std::max(0L, static_cast<long>(std::ceil((lo.y() - origin_.y()) / spacing_ - 0.5)));
+  const long r1 = std::min(rows_ - 1, static_cast<long>(std::floor((hi.y() - origin_.y()) / spacing_ - 0.5)));
+  for (long r = r0; r <= r1; ++r) {
+    const auto span = region.row(origin_.y() + (static_cast<double>(r) + 0.5) * spacing_);
+    if (!span) continue;
+    const long c0 = std::max(0L, static_cast<long>(std::ceil((span->first - origin_.x()) / spacing_ - 0.5)));
+    const long c1 = std::min(cols_ - 1, static_cast<long>(std::floor((span->second - origin_.x()) / spacing_ - 0.5)));
+    if (c0 <= c1) fn(static_cast<std::size_t>(r * cols_ + c0), static_cast<std::size_t>(r * cols_ + c1));
+  }
+}
+
+void CoverageCounts::add(const StepRegion& region) {
+  for_each_sample_row(region, [&](std::size_t i0, std::size_t i1) {
+    for (std::size_t i = i0; i <= i1; ++i) {
+      if (!inside_[i]) continue;
+      if (count_[i] == 0) ++covered_;
+      if (count_[i] < 65535) ++count_[i];
+    }
+  });
+}
+
+void CoverageCounts::remove(const StepRegion& region) {
+  for_each_sample_row(region, [&](std::size_t i0, std::size_t i1) {
+    for (std::size_t i = i0; i <= i1; ++i) {
+      if (!inside_[i] || count_[i] == 0 || count_[i] == 65535) continue;
+      if (--count_[i] == 0) --covered_;
+    }
+  });
+}
+
+std::size_t CoverageCounts::unique(const StepRegion& region) const {
+  std::size_t n = 0;
+  for_each_sample_row(region, [&](std::size_t i0, std::size_t i1) {
+    for (std::size_t i = i0; i <= i1; ++i) n += inside_[i] && count_[i] == 1 ? 1 : 0;
+  });
+  return n;
+}
+
+}  // namespace surecover

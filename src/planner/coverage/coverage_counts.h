@@ -1,0 +1,41 @@
+// Purpose: how many of a set of regions cover each sample point of W, so that what dropping
+// one region would lose can be counted (the tour router's reverse delete). A heuristic for
+// choosing edges only: the CCR itself is always the exact union of regions.
+#pragma once
+
+#include "planner/coverage/step_region.h"
+#include "planner/geometry/environment.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace surecover {
+
+class CoverageCounts {
+ public:
+  // Sample points at the centres of square cells of side `spacing` metres over W's
+  // bounding box; samples outside W are never counted.
+  CoverageCounts(const Environment& w, double spacing);
+
+  double spacing() const { return spacing_; }
+  void add(const StepRegion& region);
+  // `region` must have been added before.
+  void remove(const StepRegion& region);
+  // Samples inside W covered by `region` and by no other region added (it must be added).
+  std::size_t unique(const StepRegion& region) const;
+  // Samples inside W covered by at least one region.
+  std::size_t covered() const { return covered_; }
+
+ private:
+  template <typename Fn> void for_each_sample_row(const StepRegion& region, Fn&& fn) const;
+
+  Vec2 origin_;
+  double spacing_;
+  long cols_ = 0;
+  long rows_ = 0;
+  std::vector<std::uint16_t> count_;  // saturates at 65535 (a sample under that many regions)
+  std::vector<std::uint8_t> inside_;  // 1 = inside W
+  std::size_t covered_ = 0;
+};
+
+}  // namespace surecover

@@ -1,0 +1,200 @@
+// Purpose: face, corner and landing segments of the adaptive graph.
+#include "planner/graph/adaptive_nodes.h"
+
+#include "planner/motion/safe_action.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <thread>
+#include <tuple>
+
+namespace surecover {
+namespace {
+
+// Layer tags of the adaptive nodes (Node::layer), after the placed layers' indices.
+constexpr int kFaceLayer = 1000;
+constexpr int kCornerLayer = 2000;
+constexpr int kLandingLayer = 3000;
+
+Node node_on(const Face& face, int index, double s0, double s1, int layer) {
+  Node n;
+  n.p = face.a + s0 * face.unit();
+  n.q = s1 >= face.length() ? face.b : Vec2(face.a + s1 * face.unit());
+  n.face = index;
+  n.layer = layer;
+  n.start = s0;
+  return n;
+}
+
+// Canonical rounding of landing images: lengths in levels growing by kLevelRatio from the
+// shortest segment, end points rounded outwards to 1 / kUnitsPerLevel of the level.
+constexpr double kLevelRatio = 1.25;
+constexpr double kUnitsPerLevel = 8.0;
+
+struct Candidate {
+  int face;
+  double s0, s1;   // the image, arc lengths along the face (metres)
+  double score;    // snuggest holder's length / image length (infinity: none holds it)
+  int level;
+  long i0, i1;     // canonical ends, in units of the level
+  auto key() const { return std::tie(face, level, i0, i1); }
+};
+
+// The nodes of each face as (start, end) sorted by start, for "who holds [s0, s1]".
+class FaceIndex {
+ public:
+  FaceIndex(std::size_t faces, const std::vector<Node>& nodes) : by_face_(faces) {
+    for (const Node& n : nodes)
+      by_face_[static_cast<std::size_t>(n.face)].push_back({n.start, n.start + (n.q - n.p).norm()});
+    for (auto& v : by_face_) std::sort(v.begin(), v.end());
+  }
+  // Length of the shortest node holding [s0, s1] (within tol), or infinity.
+  double snuggest(int face, double s0, double s1, double tol) const {
+    const auto& v = by_face_[static_cast<std::size_t>(face)];
+    double best = std::numeric_limits<double>::infinity();
+    auto it = std::upper_bound(v.begin(), v.end(), std::pair{s0 + tol, std::numeric_limits<double>::infinity()});
+    while (it != v.begin()) {
+      --it;
+      if (s1 - it->first > best) break;  // every node further left is longer than `best`
+      if (it->second >= s1 - tol) best = std::min(best, it->second - it->first);
+    }
+    return best;
+  }
+
+ private:
+  std::vector<std::vector<std::pair<double, double>>> by_face_;
+};
+
+}  // namespace
+
+std::vector<Node> face_segments(const ConfigurationSpace& cspace, double shorter_than, double min_segment) {
+  std::vector<Node> out;
+  const auto& faces = cspace.faces();
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const double lf = faces[f].length();
+    if (lf >= shorter_than || lf < min_segment) continue;
+    // The whole face, then halves and quarters (each spaced half its length).
+    for (int k = 0; k < 3; ++k) {
+      const double l = lf / static_cast<double>(1 << k);
+      if (l < min_segment) break;
+      const int count = 2 * (1 << k) - 1;
+      for (int i = 0; i < count; ++i) {
+        const double s0 = 0.5 * l * i;
+        out.push_back(node_on(faces[f], static_cast<int>(f), s0, i == count - 1 ? lf : s0 + l, kFaceLayer + k));
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<Node> corner_segments(const ConfigurationSpace& cspace, double min_segment) {
+  std::vector<Node> out;
+  const auto& faces = cspace.faces();
+  const double link = 1e3 * cspace.tolerance();
+  // Faces meeting end to start: the corner of C where the robot is wedged between two walls.
+  std::vector<std::size_t> by_x(faces.size());
+  for (std::size_t i = 0; i < by_x.size(); ++i) by_x[i] = i;
+  std::sort(by_x.begin(), by_x.end(), [&](std::size_t a, std::size_t b) { return faces[a].a.x() < faces[b].a.x(); });
+  std::vector<bool> corner_at_end(faces.size(), false), corner_at_start(faces.size(), false);
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    const Vec2& end = faces[i].b;
+    auto it = std::lower_bound(by_x.begin(), by_x.end(), end.x() - link,
+                               [&](std::size_t k, double x) { return faces[k].a.x() < x; });
+    for (; it != by_x.end() && faces[*it].a.x() <= end.x() + link; ++it) {
+      if (*it == i || (faces[*it].a - end).norm() > link) continue;
+      // A corner the robot is pushed into: the next face turns towards C's interior.
+      if (cross(faces[i].unit(), faces[*it].unit()) > 1e-9) {
+        corner_at_end[i] = true;
+        corner_at_start[*it] = true;
+      }
+    }
+  }
+  const double lengths[] = {min_segment, 2.5 * min_segment, 5.0 * min_segment};
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const double lf = faces[f].length();
+    for (int k = 0; k < 3; ++k) {
+      const double l = lengths[k];
+      if (l > lf) break;
+      if (corner_at_start[f]) out.push_back(node_on(faces[f], static_cast<int>(f), 0.0, l, kCornerLayer + k));
+      if (corner_at_end[f] && l < lf) out.push_back(node_on(faces[f], static_cast<int>(f), lf - l, lf, kCornerLayer + k));
+    }
+  }
+  return out;
+}
+
+std::vector<Node> landing_segments(const RayShooter& rays, const std::vector<Node>& nodes,
+                                   std::size_t sources_begin, const LandingSettings& s) {
+  const ConfigurationSpace& cs = rays.cspace();
+  const auto& faces = cs.faces();
+  const double tol = cs.tolerance();
+  const double theta = s.theta_max;
+  const FaceIndex index(faces.size(), nodes);
+
+  // Images of every safe action from each source, headings theta/2 apart into C.
+  std::vector<std::vector<Candidate>> per_source(nodes.size() - sources_begin);
+  std::atomic<std::size_t> next{sources_begin};
+  const double step = 0.5 * theta;
+  const double margin = 1e-6;
+  const double lo = -std::numbers::pi / 2 + theta + margin;
+  const double hi = std::numbers::pi / 2 - theta - margin;
+  const auto work = [&] {
+    for (std::size_t i = next++; i < nodes.size(); i = next++) {
+      const Node& n = nodes[i];
+      const Face& from_face = faces[static_cast<std::size_t>(n.face)];
+      const StateSegment from{n.p, n.q, from_face.inward_normal(), n.face};
+      const double base = angle_of(from.inward);
+      std::vector<Candidate>& out = per_source[i - sources_begin];
+      for (double rel = lo + 0.5 * step; rel < hi; rel += step) {
+        const auto t = next_possible_states(rays, from, base + rel, theta);
+        if (!t) continue;
+        const Face& g = faces[static_cast<std::size_t>(t->face)];
+        double s0 = std::max(0.0, g.unit().dot(t->p - g.a));
+        double s1 = std::min(g.length(), g.unit().dot(t->q - g.a));
+        if (s1 - s0 < s.min_segment) {  // widen to the shortest segment, inside the face
+          const double mid = std::clamp(0.5 * (s0 + s1), 0.5 * s.min_segment, g.length() - 0.5 * s.min_segment);
+          s0 = std::max(0.0, mid - 0.5 * s.min_segment);
+          s1 = std::min(g.length(), mid + 0.5 * s.min_segment);
+        }
+        const double length = s1 - s0;
+        const double holder = index.snuggest(t->face, s0, s1, tol);
+        if (holder <= s.snug * length) continue;
+        Candidate c;
+        c.face = t->face;
+        c.level = static_cast<int>(std::ceil(std::log(length / s.min_segment) / std::log(kLevelRatio) - 1e-9));
+        const double unit = s.min_segment * std::pow(kLevelRatio, c.level) / kUnitsPerLevel;
+        c.i0 = static_cast<long>(std::floor((s0 - 10 * tol) / unit));
+        c.i1 = static_cast<long>(std::ceil((s1 + 10 * tol) / unit));
+        c.s0 = std::max(0.0, static_cast<double>(c.i0) * unit);
+        c.s1 = std::min(g.length(), static_cast<double>(c.i1) * unit);
+        c.score = holder / length;
+        out.push_back(c);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < s.threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+
+  std::vector<Candidate> all;
+  for (auto& v : per_source) all.insert(all.end(), v.begin(), v.end());
+  // One per canonical segment (the best score), then most precise first.
+  std::sort(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) {
+    if (a.key() != b.key()) return a.key() < b.key();
+    return a.score > b.score;
+  });
+  all.erase(std::unique(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) { return a.key() == b.key(); }),
+            all.end());
+  std::stable_sort(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+  if (all.size() > s.max_new) all.resize(s.max_new);
+  std::vector<Node> out;
+  out.reserve(all.size());
+  for (const Candidate& c : all)
+    out.push_back(node_on(faces[static_cast<std::size_t>(c.face)], c.face, c.s0, c.s1, kLandingLayer + c.level));
+  return out;
+}
+
+}  // namespace surecover

@@ -1,0 +1,42 @@
+// Purpose: the adaptive graph's node placement, one mechanism per function, each measured
+// on its own (docs/GRAPH.md):
+//  - face segments: faces shorter than the smallest layer carry no layer node; they get the
+//    whole face and its halves, quarters, ... down to the shortest segment;
+//  - corner segments: where two faces meet at a vertex of C (the robot wedged in a corner
+//    of W), short segments ending at the vertex on both faces: bounces into a corner shrink
+//    the possible states towards it, so these are where the robot relocalises;
+//  - landing segments: the possible-state segment a safe action really produces (its
+//    image), as a node of its own when no node holds it snugly, rounded outwards to a
+//    canonical grid so that nearby images share a node.
+#pragma once
+
+#include "planner/graph/layers.h"
+#include "planner/cspace/ray_shooter.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace surecover {
+
+std::vector<Node> face_segments(const ConfigurationSpace& cspace, double shorter_than, double min_segment);
+
+std::vector<Node> corner_segments(const ConfigurationSpace& cspace, double min_segment);
+
+struct LandingSettings {
+  double theta_max = 0.0;     // radians
+  double min_segment = 0.02;  // metres: images are widened to at least this
+  // An image needs no node of its own when a node on its face holds it and is at most this
+  // many times its length.
+  double snug = 1.5;
+  std::size_t max_new = 0;    // at most this many new nodes
+  int threads = 1;
+};
+
+// Landing segments of safe actions from nodes[sources_begin, nodes.size()), headings
+// theta_max / 2 apart over every direction into C. Returns the new nodes (not yet in
+// `nodes`), most precise first: ranked by how much shorter than the snuggest node already
+// holding them they are. Deterministic.
+std::vector<Node> landing_segments(const RayShooter& rays, const std::vector<Node>& nodes,
+                                   std::size_t sources_begin, const LandingSettings& settings);
+
+}  // namespace surecover

@@ -1,0 +1,88 @@
+// Purpose: the paper and adaptive graph builders.
+#include "planner/graph/graph_builder.h"
+
+#include "planner/graph/adaptive_nodes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace surecover {
+
+std::string graph_kind_name(GraphKind kind) { return kind == GraphKind::kPaper ? "paper" : "adaptive"; }
+
+GraphKind parse_graph_kind(const std::string& name) {
+  if (name == "paper") return GraphKind::kPaper;
+  if (name == "adaptive") return GraphKind::kAdaptive;
+  throw std::invalid_argument("must be paper or adaptive, got '" + name + "'");
+}
+
+void validate_graph_settings(const GraphSettings& s) {
+  if (s.layers.empty()) throw std::invalid_argument("layers must not be empty");
+  for (const Layer& l : s.layers)
+    if (!(l.length > 0.0) || !(l.max_offset > 0.0) || !std::isfinite(l.length) || !std::isfinite(l.max_offset))
+      throw std::invalid_argument("layer length and max offset must be positive");
+  const AdaptiveGraphSettings& a = s.adaptive;
+  if (!(a.node_budget >= 1.0) || !std::isfinite(a.node_budget))
+    throw std::invalid_argument("node budget must be a number >= 1 (times the layer nodes)");
+  if (a.landing_rounds < 0 || a.landing_rounds > 8)
+    throw std::invalid_argument("landing rounds must be between 0 and 8");
+  if (!(a.min_segment > 0.0) || !std::isfinite(a.min_segment))
+    throw std::invalid_argument("min segment must be a positive number of metres");
+}
+
+SegmentGraph build_graph(const RayShooter& rays, const GraphSettings& settings, double theta_max, int threads,
+                         GraphReport* report) {
+  const ConfigurationSpace& cs = rays.cspace();
+  GraphReport r;
+  std::vector<Node> nodes = place_layers(cs, settings.layers);
+  r.layer_nodes = nodes.size();
+  const GraphOptions options{theta_max, threads};
+  if (settings.kind == GraphKind::kAdaptive) {
+    const AdaptiveGraphSettings& a = settings.adaptive;
+    std::size_t budget = std::max(static_cast<std::size_t>(a.node_budget * static_cast<double>(nodes.size())),
+                                  nodes.size() + a.min_extra_nodes);
+    const auto append = [&](std::vector<Node> extra, std::size_t& count) {
+      if (nodes.size() + extra.size() > budget) extra.resize(budget > nodes.size() ? budget - nodes.size() : 0);
+      count += extra.size();
+      nodes.insert(nodes.end(), extra.begin(), extra.end());
+    };
+    double smallest = settings.layers.front().length;
+    for (const Layer& l : settings.layers) smallest = std::min(smallest, l.length);
+    if (a.face_segments) append(face_segments(cs, smallest, a.min_segment), r.face_nodes);
+    if (a.corner_segments) append(corner_segments(cs, a.min_segment), r.corner_nodes);
+    // The edge limit: edges from every 16th node of the seeds, times 16, grow with the
+    // square of the nodes.
+    {
+      constexpr std::size_t kStride = 16;
+      std::vector<Node> seeds = nodes;
+      std::stable_sort(seeds.begin(), seeds.end(), [](const Node& x, const Node& y) { return x.face < y.face; });
+      GraphOptions sample = options;
+      sample.source_stride = kStride;
+      const double edges = static_cast<double>(SegmentGraph::build(rays, std::move(seeds), sample).edges().size() * kStride);
+      if (edges > 0.0) {
+        const double limit = static_cast<double>(nodes.size()) * std::sqrt(static_cast<double>(a.max_edges) / edges);
+        budget = std::max(nodes.size(), std::min(budget, static_cast<std::size_t>(limit)));
+      }
+    }
+    std::size_t sources = 0;
+    for (int round = 0; round < a.landing_rounds && nodes.size() < budget; ++round) {
+      LandingSettings ls;
+      ls.theta_max = theta_max;
+      ls.min_segment = a.min_segment;
+      ls.max_new = budget - nodes.size();
+      ls.threads = threads;
+      std::vector<Node> landed = landing_segments(rays, nodes, sources, ls);
+      if (landed.empty()) break;
+      sources = nodes.size();
+      append(std::move(landed), r.landing_nodes);
+      ++r.landing_rounds;
+    }
+    // SegmentGraph::build takes nodes grouped by face.
+    std::stable_sort(nodes.begin(), nodes.end(), [](const Node& x, const Node& y) { return x.face < y.face; });
+  }
+  if (report) *report = r;
+  return SegmentGraph::build(rays, std::move(nodes), options);
+}
+
+}  // namespace surecover

@@ -1,0 +1,42 @@
+// Purpose: which graph the planner builds (graph_builder.h) and its limits: plain settings,
+// with no geometry, for the readers of configs and command lines.
+#pragma once
+
+#include "planner/graph/layers.h"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace surecover {
+
+enum class GraphKind { kPaper, kAdaptive };
+
+// "paper" / "adaptive"; parse_graph_kind throws std::invalid_argument naming the choices.
+std::string graph_kind_name(GraphKind kind);
+GraphKind parse_graph_kind(const std::string& name);
+
+struct AdaptiveGraphSettings {
+  // At most this many nodes per layer node (the paper graph's size), and never fewer than
+  // `min_extra_nodes` more than it: the limit that keeps time and memory bounded.
+  double node_budget = 3.0;
+  std::size_t min_extra_nodes = 2000;
+  // And no more nodes than make about this many edges: a graph's edges grow with the square
+  // of its nodes on the same faces, estimated from a sample of the first nodes' edges.
+  std::size_t max_edges = 600000;
+  int landing_rounds = 2;        // rounds of landing segments (0: none)
+  double min_segment = 0.02;     // metres: the shortest segment placed
+  bool face_segments = true;     // faces shorter than the smallest layer get segments
+  bool corner_segments = true;   // short segments ending where two faces meet
+};
+
+struct GraphSettings {
+  GraphKind kind = GraphKind::kAdaptive;
+  std::vector<Layer> layers = table_one_layers();  // both builders place them
+  AdaptiveGraphSettings adaptive;
+};
+
+// Throws std::invalid_argument naming the setting.
+void validate_graph_settings(const GraphSettings& settings);
+
+}  // namespace surecover

@@ -1,0 +1,106 @@
+// Purpose: min-cost flow, Dijkstra and Euler circuits from LEMON. Built as C++17 (see the
+// header); it includes no C++20 header of ours.
+#include "planner/plan/lemon_graphs.h"
+
+#include <algorithm>
+
+#include <lemon/connectivity.h>
+#include <lemon/dijkstra.h>
+#include <lemon/euler.h>
+#include <lemon/network_simplex.h>
+#include <lemon/smart_graph.h>
+
+namespace surecover::lemon_graphs {
+namespace {
+
+using Digraph = lemon::SmartDigraph;
+
+struct Built {
+  Digraph g;
+  std::vector<Digraph::Node> nodes;
+  std::vector<Digraph::Arc> arcs;
+  Built(int n, const std::vector<Arc>& a) {
+    g.reserveNode(n);
+    g.reserveArc(static_cast<int>(a.size()));
+    for (int i = 0; i < n; ++i) nodes.push_back(g.addNode());
+    for (const Arc& x : a) arcs.push_back(g.addArc(nodes[static_cast<std::size_t>(x.tail)], nodes[static_cast<std::size_t>(x.head)]));
+  }
+};
+
+}  // namespace
+
+std::vector<int> strong_components(int nodes, const std::vector<Arc>& arcs, int* count) {
+  const Built b(nodes, arcs);
+  Digraph::NodeMap<int> component(b.g);
+  const int n = lemon::stronglyConnectedComponents(b.g, component);
+  if (count) *count = n;
+  std::vector<int> out(static_cast<std::size_t>(nodes));
+  for (int i = 0; i < nodes; ++i) out[static_cast<std::size_t>(i)] = component[b.nodes[static_cast<std::size_t>(i)]];
+  return out;
+}
+
+std::optional<std::vector<long long>> min_cost_flow(int nodes, const std::vector<Arc>& arcs,
+                                                    const std::vector<long long>& supply) {
+  const Built b(nodes, arcs);
+  Digraph::ArcMap<long long> cost(b.g);
+  for (std::size_t i = 0; i < arcs.size(); ++i) cost[b.arcs[i]] = arcs[i].cost;
+  Digraph::NodeMap<long long> sup(b.g);
+  for (int i = 0; i < nodes; ++i) sup[b.nodes[static_cast<std::size_t>(i)]] = supply[static_cast<std::size_t>(i)];
+  lemon::NetworkSimplex<Digraph, long long, long long> simplex(b.g);
+  simplex.costMap(cost).supplyMap(sup);
+  if (simplex.run() != lemon::NetworkSimplex<Digraph, long long, long long>::OPTIMAL) return std::nullopt;
+  std::vector<long long> flow(arcs.size());
+  for (std::size_t i = 0; i < arcs.size(); ++i) flow[i] = simplex.flow(b.arcs[i]);
+  return flow;
+}
+
+std::vector<int> euler_circuit(int nodes, const std::vector<Arc>& arcs, int start) {
+  const Built b(nodes, arcs);
+  std::vector<int> order;
+  order.reserve(arcs.size());
+  for (lemon::DiEulerIt<Digraph> e(b.g, b.nodes[static_cast<std::size_t>(start)]); e != lemon::INVALID; ++e)
+    order.push_back(b.g.id(Digraph::Arc(e)));
+  if (order.size() != arcs.size()) return {};
+  return order;
+}
+
+struct ShortestPaths::Impl {
+  Built built;
+  Digraph::ArcMap<long long> cost;
+  Impl(int n, const std::vector<Arc>& a) : built(n, a), cost(built.g) {
+    for (std::size_t i = 0; i < a.size(); ++i) cost[built.arcs[i]] = a[i].cost;
+  }
+};
+
+ShortestPaths::ShortestPaths(int nodes, const std::vector<Arc>& arcs) : impl_(std::make_unique<Impl>(nodes, arcs)) {}
+
+ShortestPaths::~ShortestPaths() = default;
+
+Path ShortestPaths::to_nearest(const std::vector<int>& sources, const std::vector<char>& stop) const {
+  const Digraph& g = impl_->built.g;
+  lemon::Dijkstra<Digraph, Digraph::ArcMap<long long>> dijkstra(g, impl_->cost);
+  dijkstra.init();
+  std::vector<char> is_source(impl_->built.nodes.size(), 0);
+  for (const int s : sources) {
+    const Digraph::Node n = impl_->built.nodes[static_cast<std::size_t>(s)];
+    if (!is_source[static_cast<std::size_t>(s)]) dijkstra.addSource(n);
+    is_source[static_cast<std::size_t>(s)] = 1;
+  }
+  Path path;
+  while (!dijkstra.emptyQueue()) {
+    const Digraph::Node n = dijkstra.processNextNode();
+    const int id = g.id(n);
+    if (stop[static_cast<std::size_t>(id)] && !is_source[static_cast<std::size_t>(id)]) {
+      path.target = id;
+      break;
+    }
+  }
+  if (path.target < 0) return path;
+  for (Digraph::Node v = impl_->built.nodes[static_cast<std::size_t>(path.target)]; dijkstra.predArc(v) != lemon::INVALID;
+       v = dijkstra.predNode(v))
+    path.arcs.push_back(g.id(dijkstra.predArc(v)));
+  std::reverse(path.arcs.begin(), path.arcs.end());
+  return path;
+}
+
+}  // namespace surecover::lemon_graphs

@@ -1,0 +1,756 @@
+// Purpose: the tour router: the route graph, the chain of components, the choice of edges
+// and their order (route_tour.h explains the method).
+#include "planner/plan/route_tour.h"
+
+#include "planner/coverage/coverage_counts.h"
+#include "planner/plan/coverage_curve.h"
+#include "planner/plan/lemon_graphs.h"
+#include "planner/plan/scan_ahead.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <numbers>
+#include <numeric>
+#include <queue>
+#include <thread>
+#include <tuple>
+
+namespace surecover {
+namespace {
+
+// Metres added to an edge's own length when ranking edges by new area per metre: about the
+// deadheading that reaching a chosen edge costs (maze at 1 degree: 6 m gave 13.7 km, 3 m 16.5 km).
+constexpr double kSetupMetres = 6.0;
+// Metres between the sample points of the per-component area estimates of the chain.
+constexpr double kChainSpacing = 0.05;
+// Edges from one source to one face whose headings differ by at most this share of
+// theta_max sweep the same band but for slivers: one stands for all when choosing.
+constexpr double kSameSweep = 0.125;
+// Edges from each node the deadheading may use (the cheapest; every relaxation too): shortest
+// paths hardly need more, and the flows get much smaller.
+constexpr std::size_t kTravelArcs = 12;
+// Share of the coverage tolerance the reverse delete may spend: the rest absorbs the
+// difference between the grid's estimate and the exact union.
+constexpr double kToleranceSpent = 0.5;
+
+Vec2 middle(const Vec2& a, const Vec2& b) { return 0.5 * (a + b); }
+double length_of(const Node& n) { return (n.q - n.p).norm(); }
+
+// What the router ranks edges by.
+struct EdgeMeasures {
+  std::vector<double> length;  // metres from the source's middle to the landing's middle
+};
+
+EdgeMeasures measure_edges(const SegmentGraph& g) {
+  EdgeMeasures m;
+  m.length.resize(g.edges().size());
+  for (std::size_t e = 0; e < g.edges().size(); ++e) {
+    const Edge& edge = g.edges()[e];
+    const Node& from = g.nodes()[static_cast<std::size_t>(edge.source)];
+    m.length[e] = (middle(edge.p, edge.q) - middle(from.p, from.q)).norm();
+  }
+  return m;
+}
+
+// The graph the tour walks on: every edge of the segment graph (arc e = edge e), then a
+// relaxation from each node to every node holding it (the same face, its segment inside
+// theirs): a robot known to be in a segment is in every segment holding it, so a step from
+// any of those may follow without moving. Relaxations make no step of the plan.
+struct RouteGraph {
+  struct Arc {
+    int tail = 0;
+    int head = 0;
+    long edge = -1;  // the segment graph's edge, or -1 for a relaxation
+  };
+  std::vector<Arc> arcs;
+  std::vector<int> component;  // per node, numbered in topological order
+  int components = 0;
+
+  RouteGraph(const SegmentGraph& g, double tolerance) {
+    for (std::size_t e = 0; e < g.edges().size(); ++e)
+      arcs.push_back({g.edges()[e].source, g.edges()[e].target, static_cast<long>(e)});
+    // Per face, nodes by start: those starting at or before a node and ending at or after it.
+    std::vector<std::vector<int>> by_face;
+    for (std::size_t v = 0; v < g.nodes().size(); ++v) {
+      const auto f = static_cast<std::size_t>(g.nodes()[v].face);
+      if (by_face.size() <= f) by_face.resize(f + 1);
+      by_face[f].push_back(static_cast<int>(v));
+    }
+    for (auto& nodes : by_face) {
+      std::sort(nodes.begin(), nodes.end(), [&](int a, int b) {
+        const Node& x = g.nodes()[static_cast<std::size_t>(a)];
+        const Node& y = g.nodes()[static_cast<std::size_t>(b)];
+        return x.start != y.start ? x.start < y.start : a < b;
+      });
+      double longest = 0.0;
+      for (const int v : nodes) longest = std::max(longest, length_of(g.nodes()[static_cast<std::size_t>(v)]));
+      for (std::size_t i = 0; i < nodes.size(); ++i) {
+        const Node& t = g.nodes()[static_cast<std::size_t>(nodes[i])];
+        const double t_end = t.start + length_of(t);
+        // Only nodes starting within the longest node's length before t can hold it.
+        const auto from = std::lower_bound(nodes.begin(), nodes.end(), t_end - longest - tolerance, [&](int v, double x) {
+          return g.nodes()[static_cast<std::size_t>(v)].start < x;
+        });
+        for (auto j = static_cast<std::size_t>(from - nodes.begin()); j < nodes.size(); ++j) {
+          const Node& h = g.nodes()[static_cast<std::size_t>(nodes[j])];
+          if (h.start > t.start + tolerance) break;
+          if (j == i || h.start + length_of(h) < t_end - tolerance) continue;
+          // Two nodes holding each other (equal segments): one relaxation, the lower index.
+          if (std::abs(h.start - t.start) <= tolerance && std::abs(length_of(h) - length_of(t)) <= 2 * tolerance &&
+              nodes[j] < nodes[i])
+            continue;
+          arcs.push_back({nodes[i], nodes[j], -1});
+        }
+      }
+    }
+    std::vector<lemon_graphs::Arc> plain;
+    plain.reserve(arcs.size());
+    for (const Arc& a : arcs) plain.push_back({a.tail, a.head, 0});
+    component = lemon_graphs::strong_components(static_cast<int>(g.nodes().size()), plain, &components);
+  }
+};
+
+// Per component of the route graph: its nodes and the arcs inside it.
+struct ComponentLists {
+  std::vector<std::vector<int>> nodes;
+  std::vector<std::vector<std::size_t>> arcs;
+  ComponentLists(const RouteGraph& r, std::size_t node_count)
+      : nodes(static_cast<std::size_t>(r.components)), arcs(static_cast<std::size_t>(r.components)) {
+    for (std::size_t v = 0; v < node_count; ++v) nodes[static_cast<std::size_t>(r.component[v])].push_back(static_cast<int>(v));
+    for (std::size_t a = 0; a < r.arcs.size(); ++a) {
+      const int c = r.component[static_cast<std::size_t>(r.arcs[a].tail)];
+      if (c == r.component[static_cast<std::size_t>(r.arcs[a].head)]) arcs[static_cast<std::size_t>(c)].push_back(a);
+    }
+  }
+};
+
+// The edges worth choosing from for coverage. Two kinds cover nothing another one misses:
+//  - edges from one source to one face whose headings lie within `width` radians of each
+//    other sweep the same band but for slivers: the one landing in the shortest node stands
+//    for all;
+//  - an edge whose source holds a shorter node's segment that has an edge to the same face
+//    with a heading within `width`: fewer possible starts only enlarge what is certainly
+//    covered (Theorem 1), so the shorter source's edge covers at least as much.
+// Only edges with allowed[e] are kept or stand for others, and only for edges of the same
+// component (component[source]).
+// The others stay in the graph for travelling.
+std::vector<char> coverage_candidates(const SegmentGraph& g, double width, const std::vector<char>& allowed,
+                                      const std::vector<int>& component) {
+  std::vector<char> keep(g.edges().size(), 0);
+  std::vector<std::size_t> order;
+  const auto face_of = [&](std::size_t e) { return g.nodes()[static_cast<std::size_t>(g.edges()[e].target)].face; };
+  const auto target_length = [&](std::size_t e) { return length_of(g.nodes()[static_cast<std::size_t>(g.edges()[e].target)]); };
+  for (std::size_t v = 0; v < g.nodes().size(); ++v) {
+    order.resize(g.out_edges(static_cast<int>(v)).size());
+    std::iota(order.begin(), order.end(), g.first_out_edge(static_cast<int>(v)));
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      if (face_of(a) != face_of(b)) return face_of(a) < face_of(b);
+      return g.edges()[a].u != g.edges()[b].u ? g.edges()[a].u < g.edges()[b].u : a < b;
+    });
+    for (std::size_t i = 0; i < order.size();) {
+      std::size_t best = order[i];
+      std::size_t j = i + 1;
+      for (; j < order.size() && face_of(order[j]) == face_of(order[i]) &&
+             g.edges()[order[j]].u - g.edges()[order[i]].u <= width;
+           ++j)
+        if (target_length(order[j]) < target_length(best)) best = order[j];
+      keep[best] = allowed[best];
+      i = j;
+    }
+  }
+  // Dominance across nested sources: group the kept edges by (source face, target face,
+  // heading in steps of `width`), and drop an edge when an edge of the same or a
+  // neighbouring step comes from a strictly shorter source inside its source.
+  struct Key {
+    int from_face, to_face;
+    long step;
+    std::size_t edge;
+  };
+  std::vector<Key> keys;
+  for (std::size_t e = 0; e < g.edges().size(); ++e)
+    if (keep[e])
+      keys.push_back({g.nodes()[static_cast<std::size_t>(g.edges()[e].source)].face, face_of(e),
+                      static_cast<long>(std::floor(g.edges()[e].u / width)), e});
+  std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+    return std::tie(a.from_face, a.to_face, a.step, a.edge) < std::tie(b.from_face, b.to_face, b.step, b.edge);
+  });
+  const double tol = 1e-9;
+  const auto inside = [&](std::size_t small, std::size_t big) {  // source of `small` strictly inside that of `big`
+    const Node& s = g.nodes()[static_cast<std::size_t>(g.edges()[small].source)];
+    const Node& b = g.nodes()[static_cast<std::size_t>(g.edges()[big].source)];
+    return s.start >= b.start - tol && s.start + length_of(s) <= b.start + length_of(b) + tol && length_of(s) < length_of(b) - tol;
+  };
+  std::vector<char> dominated(g.edges().size(), 0);
+  for (std::size_t i = 0; i < keys.size();) {
+    std::size_t j = i;  // [i, j): one (source face, target face)
+    while (j < keys.size() && keys[j].from_face == keys[i].from_face && keys[j].to_face == keys[i].to_face) ++j;
+    for (std::size_t a = i; a < j; ++a) {
+      const auto first = std::lower_bound(keys.begin() + static_cast<std::ptrdiff_t>(i), keys.begin() + static_cast<std::ptrdiff_t>(j),
+                                          keys[a].step - 1, [](const Key& k, long step) { return k.step < step; });
+      for (auto b = first; b != keys.begin() + static_cast<std::ptrdiff_t>(j) && b->step <= keys[a].step + 1; ++b)
+        if (b->edge != keys[a].edge && std::abs(wrap_angle(g.edges()[b->edge].u - g.edges()[keys[a].edge].u)) <= width &&
+            component[static_cast<std::size_t>(g.edges()[b->edge].source)] ==
+                component[static_cast<std::size_t>(g.edges()[keys[a].edge].source)] &&
+            inside(b->edge, keys[a].edge)) {
+          dominated[keys[a].edge] = 1;
+          break;
+        }
+    }
+    i = j;
+  }
+  for (std::size_t e = 0; e < g.edges().size(); ++e)
+    if (dominated[e]) keep[e] = 0;
+  return keep;
+}
+
+// The components the walk goes through and the one-way arcs between them.
+struct Chain {
+  std::vector<int> components;
+  std::vector<std::size_t> transitions;  // route-graph arcs: from components[k] to components[k + 1]
+};
+
+// Longest path in the DAG of components from `start` (or from the best component when
+// start < 0), weighted by each component's coverable area (the union of its edges'
+// regions on a coarse grid; overlaps between components are not subtracted).
+Chain choose_chain(const RouteInputs& in, const RouteGraph& route, const ComponentLists& lists,
+                   const std::vector<char>& representative, int start) {
+  const SegmentGraph& g = in.graph;
+  const auto n = static_cast<std::size_t>(route.components);
+  std::vector<double> area(n, 0.0);
+  std::size_t with_edges = 0;
+  const auto is_edge = [&](std::size_t a) { return route.arcs[a].edge >= 0; };
+  for (std::size_t c = 0; c < n; ++c)
+    with_edges += std::any_of(lists.arcs[c].begin(), lists.arcs[c].end(), is_edge) ? 1 : 0;
+  CoverageGrid grid(in.map.environment(), kChainSpacing);
+  for (std::size_t c = 0; c < n; ++c) {
+    if (with_edges == 1) {  // one component with a cycle: its area orders nothing
+      area[c] = std::any_of(lists.arcs[c].begin(), lists.arcs[c].end(), is_edge) ? 1.0 : 0.0;
+      continue;
+    }
+    grid.clear();
+    for (const std::size_t a : lists.arcs[c])
+      if (is_edge(a) && representative[static_cast<std::size_t>(route.arcs[a].edge)])
+        grid.mark(in.regions(static_cast<std::size_t>(route.arcs[a].edge)));
+    area[c] = static_cast<double>(grid.covered());
+  }
+  std::vector<std::vector<std::size_t>> out(n);
+  for (std::size_t a = 0; a < g.edges().size(); ++a) {  // edges only: relaxations stay inside
+    const int x = route.component[static_cast<std::size_t>(route.arcs[a].tail)];
+    if (x != route.component[static_cast<std::size_t>(route.arcs[a].head)]) out[static_cast<std::size_t>(x)].push_back(a);
+  }
+  // Successors are numbered higher (topological order).
+  std::vector<double> best(n, 0.0);
+  std::vector<int> next(n, -1);
+  std::vector<std::size_t> via(n, 0);
+  for (std::size_t c = n; c-- > 0;) {
+    best[c] = area[c];
+    for (const std::size_t a : out[c]) {
+      const auto d = static_cast<std::size_t>(route.component[static_cast<std::size_t>(route.arcs[a].head)]);
+      if (best[d] <= 0.0) continue;
+      if (area[c] + best[d] > best[c]) {
+        best[c] = area[c] + best[d];
+        next[c] = static_cast<int>(d);
+        via[c] = a;
+      }
+    }
+  }
+  Chain chain;
+  int c = start;
+  if (c < 0)
+    for (std::size_t k = 0; k < n; ++k)
+      if (c < 0 || best[k] > best[static_cast<std::size_t>(c)]) c = static_cast<int>(k);
+  if (c < 0) return chain;
+  chain.components.push_back(c);
+  while (next[static_cast<std::size_t>(c)] >= 0) {
+    chain.transitions.push_back(via[static_cast<std::size_t>(c)]);
+    c = next[static_cast<std::size_t>(c)];
+    chain.components.push_back(c);
+  }
+  return chain;
+}
+
+// A chosen arc the walk must cross: any of `alternatives` will do (edges from the same
+// source with nearly the same heading, landing in different nodes that hold the same
+// image); the flow picks the one whose landing node needs the least deadheading.
+struct Required {
+  std::size_t arc;                        // route-graph arc
+  std::vector<std::size_t> alternatives;  // route-graph arcs, `arc` among them, all inside the component
+};
+
+// A walk inside one component of the route graph: a directed rural postman path.
+class ComponentWalker {
+ public:
+  ComponentWalker(const RouteGraph& route, const std::vector<int>& nodes, const std::vector<std::size_t>& arcs,
+                  std::size_t node_count, const EdgeMeasures& measures)
+      : route_(&route), nodes_(nodes) {
+    local_.assign(node_count, -1);
+    for (std::size_t i = 0; i < nodes.size(); ++i) local_[static_cast<std::size_t>(nodes[i])] = static_cast<int>(i);
+    const auto cost = [&](std::size_t a) {
+      const long e = route.arcs[a].edge;
+      return e < 0 ? 0LL : std::llround(1000.0 * measures.length[static_cast<std::size_t>(e)]) + 1;
+    };
+    // Deadheading travels a sparse network: from each node every relaxation and its
+    // kTravelArcs cheapest edges, when that keeps the component strongly connected;
+    // otherwise every arc.
+    std::vector<std::vector<std::size_t>> out(nodes.size());
+    for (const std::size_t a : arcs) out[static_cast<std::size_t>(local(route.arcs[a].tail))].push_back(a);
+    for (const bool sparse : {true, false}) {
+      arcs_of_.clear();
+      for (auto& from : out) {
+        std::stable_sort(from.begin(), from.end(), [&](std::size_t a, std::size_t b) { return cost(a) < cost(b); });
+        std::size_t edges = 0;
+        for (const std::size_t a : from)
+          if (!sparse || route.arcs[a].edge < 0 || edges++ < kTravelArcs) arcs_of_.push_back(a);
+      }
+      lemon_arcs_.clear();
+      for (const std::size_t a : arcs_of_) lemon_arcs_.push_back({local(route.arcs[a].tail), local(route.arcs[a].head), cost(a)});
+      int count = 0;
+      lemon_graphs::strong_components(static_cast<int>(nodes.size()), lemon_arcs_, &count);
+      if (count <= 1) break;
+    }
+  }
+
+  struct Walk {
+    int start = -1;                  // node the walk starts from
+    std::vector<std::size_t> edges;  // the segment graph's edges crossed, in order
+  };
+
+  // From `entry` (-1: wherever is best) crossing one alternative of every `required` arc to
+  // `exit` (-1: wherever it ends).
+  Walk walk(int entry, int exit, std::vector<Required> required) const {
+    const int n = static_cast<int>(nodes_.size());
+    Walk result;
+    if (required.empty()) {
+      result.start = entry >= 0 ? entry : (exit >= 0 ? exit : nodes_.front());
+      if (entry >= 0 && exit >= 0 && entry != exit) {
+        std::vector<char> stop(static_cast<std::size_t>(n), 0);
+        stop[static_cast<std::size_t>(local(exit))] = 1;
+        result.edges = edges_of(paths().to_nearest({local(entry)}, stop).arcs);
+      }
+      return result;
+    }
+    Balanced b = balance(entry, exit, required);
+    // Pieces the balancing left apart: shortest paths from the start's piece to the nearest
+    // other piece become required too, then the whole is balanced again.
+    if (join_pieces(b, required)) b = balance(entry, exit, required);
+    result.start = nodes_[static_cast<std::size_t>(b.start)];
+    result.edges = euler_walk(b);
+    return result;
+  }
+
+ private:
+  // Required arcs with their chosen alternatives plus deadheading: an Euler path.
+  struct Balanced {
+    std::vector<lemon_graphs::Arc> arcs;  // cost: -1 - k for required k, else the local arc
+    std::vector<std::size_t> chosen;      // chosen[k]: the route-graph arc crossed for required k
+    int start = -1, end = -1;             // local nodes
+  };
+
+  int local(int node) const { return local_[static_cast<std::size_t>(node)]; }
+
+  std::vector<std::size_t> edges_of(const std::vector<int>& local_arcs) const {
+    std::vector<std::size_t> edges;
+    for (const int k : local_arcs) {
+      const long e = route_->arcs[arcs_of_[static_cast<std::size_t>(k)]].edge;
+      if (e >= 0) edges.push_back(static_cast<std::size_t>(e));
+    }
+    return edges;
+  }
+
+  const lemon_graphs::ShortestPaths& paths() const {
+    if (!paths_) paths_ = std::make_unique<lemon_graphs::ShortestPaths>(static_cast<int>(nodes_.size()), lemon_arcs_);
+    return *paths_;
+  }
+
+  // Min-cost flow: the deadheading that balances every node's degree, a virtual source and
+  // sink standing for a free start and end, and one node per required arc with
+  // alternatives (it receives the required arc and forwards it, at no cost, to the head of
+  // one alternative).
+  Balanced balance(int entry, int exit, const std::vector<Required>& required) const {
+    const int n = static_cast<int>(nodes_.size());
+    const int source = n, sink = n + 1, task_base = n + 2;
+    std::vector<long long> supply(static_cast<std::size_t>(task_base) + required.size(), 0);
+    std::vector<lemon_graphs::Arc> network = lemon_arcs_;
+    std::vector<std::pair<std::size_t, std::size_t>> alternative_of;  // network arc - base: (k, arc)
+    for (std::size_t k = 0; k < required.size(); ++k) {
+      const Required& r = required[k];
+      --supply[static_cast<std::size_t>(local(route_->arcs[r.arc].tail))];
+      if (r.alternatives.size() <= 1) {
+        ++supply[static_cast<std::size_t>(local(route_->arcs[r.arc].head))];
+        continue;
+      }
+      const int task = task_base + static_cast<int>(k);
+      ++supply[static_cast<std::size_t>(task)];
+      for (const std::size_t a : r.alternatives) {
+        alternative_of.push_back({k, a});
+        network.push_back({task, local(route_->arcs[a].head), 0});
+      }
+    }
+    const std::size_t virtual_begin = network.size();
+    if (entry >= 0) {
+      ++supply[static_cast<std::size_t>(local(entry))];
+    } else {
+      supply[static_cast<std::size_t>(source)] = 1;
+      for (int v = 0; v < n; ++v) network.push_back({source, v, 0});
+    }
+    if (exit >= 0) {
+      --supply[static_cast<std::size_t>(local(exit))];
+    } else {
+      supply[static_cast<std::size_t>(sink)] = -1;
+      for (int v = 0; v < n; ++v) network.push_back({v, sink, 0});
+    }
+    const auto flow = lemon_graphs::min_cost_flow(static_cast<int>(supply.size()), network, supply);
+    Balanced b;
+    b.chosen.resize(required.size());
+    for (std::size_t k = 0; k < required.size(); ++k) b.chosen[k] = required[k].arc;
+    b.start = entry >= 0 ? local(entry) : -1;
+    b.end = exit >= 0 ? local(exit) : -1;
+    if (flow) {
+      for (std::size_t a = 0; a < network.size(); ++a) {
+        const long long f = (*flow)[a];
+        if (f <= 0) continue;
+        if (a < lemon_arcs_.size()) {
+          for (long long i = 0; i < f; ++i) b.arcs.push_back({lemon_arcs_[a].tail, lemon_arcs_[a].head, static_cast<long long>(a)});
+        } else if (a < virtual_begin) {
+          const auto& [k, arc] = alternative_of[a - lemon_arcs_.size()];
+          b.chosen[k] = arc;
+        } else if (network[a].tail == source) {
+          b.start = network[a].head;
+        } else {
+          b.end = network[a].tail;
+        }
+      }
+    }
+    for (std::size_t k = 0; k < required.size(); ++k) {
+      const RouteGraph::Arc& a = route_->arcs[b.chosen[k]];
+      b.arcs.push_back({local(a.tail), local(a.head), -1 - static_cast<long long>(k)});
+    }
+    if (b.start < 0) b.start = b.arcs.back().tail;
+    if (b.end < 0) b.end = b.start;
+    return b;
+  }
+
+  // Adds required shortest paths joining every piece of the balanced arcs to the start's
+  // piece, nearest first. False when they were all joined already.
+  bool join_pieces(const Balanced& b, std::vector<Required>& required) const {
+    const int n = static_cast<int>(nodes_.size());
+    std::vector<int> root(static_cast<std::size_t>(n));
+    std::iota(root.begin(), root.end(), 0);
+    const auto find = [&](int x) {
+      while (root[static_cast<std::size_t>(x)] != x)
+        x = root[static_cast<std::size_t>(x)] = root[static_cast<std::size_t>(root[static_cast<std::size_t>(x)])];
+      return x;
+    };
+    std::vector<char> touched(static_cast<std::size_t>(n), 0);
+    for (const auto& a : b.arcs) {
+      root[static_cast<std::size_t>(find(a.tail))] = find(a.head);
+      touched[static_cast<std::size_t>(a.tail)] = touched[static_cast<std::size_t>(a.head)] = 1;
+    }
+    std::vector<std::vector<int>> members(static_cast<std::size_t>(n));
+    for (int v = 0; v < n; ++v)
+      if (touched[static_cast<std::size_t>(v)]) members[static_cast<std::size_t>(find(v))].push_back(v);
+    std::vector<char> in_main(static_cast<std::size_t>(n), 0);
+    const auto join = [&](int v) {
+      if (in_main[static_cast<std::size_t>(v)]) return;
+      in_main[static_cast<std::size_t>(v)] = 1;
+      if (touched[static_cast<std::size_t>(v)])
+        for (const int w : members[static_cast<std::size_t>(find(v))]) in_main[static_cast<std::size_t>(w)] = 1;
+    };
+    join(b.start);
+    bool added = false;
+    while (true) {
+      std::vector<int> sources;
+      std::vector<char> stop(static_cast<std::size_t>(n), 0);
+      bool any = false;
+      for (int v = 0; v < n; ++v) {
+        if (in_main[static_cast<std::size_t>(v)]) sources.push_back(v);
+        else if (touched[static_cast<std::size_t>(v)]) stop[static_cast<std::size_t>(v)] = any = 1;
+      }
+      if (!any) return added;
+      const lemon_graphs::Path p = paths().to_nearest(sources, stop);
+      if (p.target < 0) return added;  // cannot happen inside a strongly connected component
+      for (const int k : p.arcs) {
+        const std::size_t a = arcs_of_[static_cast<std::size_t>(k)];
+        required.push_back({a, {a}});
+        join(lemon_arcs_[static_cast<std::size_t>(k)].tail);
+        join(lemon_arcs_[static_cast<std::size_t>(k)].head);
+      }
+      added = true;
+    }
+  }
+
+  // The Euler path of the balanced arcs from start to end, as edges (relaxations dropped).
+  std::vector<std::size_t> euler_walk(const Balanced& b) const {
+    std::vector<lemon_graphs::Arc> arcs = b.arcs;
+    if (b.end != b.start) arcs.push_back({b.end, b.start, 0});  // closes the path into a circuit
+    std::vector<int> circuit = lemon_graphs::euler_circuit(static_cast<int>(nodes_.size()), arcs, b.start);
+    if (circuit.empty()) return {};  // unbalanced: cannot happen, the flow balanced it
+    if (b.end != b.start) {
+      const auto closing = std::find(circuit.begin(), circuit.end(), static_cast<int>(b.arcs.size()));
+      std::rotate(circuit.begin(), closing + 1, circuit.end());
+      circuit.pop_back();
+    }
+    std::vector<std::size_t> walk;
+    for (const int k : circuit) {
+      const long long tag = b.arcs[static_cast<std::size_t>(k)].cost;
+      const std::size_t a = tag < 0 ? b.chosen[static_cast<std::size_t>(-1 - tag)] : arcs_of_[static_cast<std::size_t>(tag)];
+      if (route_->arcs[a].edge >= 0) walk.push_back(static_cast<std::size_t>(route_->arcs[a].edge));
+    }
+    return walk;
+  }
+
+  const RouteGraph* route_;
+  std::vector<int> nodes_;
+  std::vector<std::size_t> arcs_of_;  // travel arc -> route-graph arc
+  std::vector<int> local_;            // node -> local node, -1 outside
+  std::vector<lemon_graphs::Arc> lemon_arcs_;  // travel arcs, by local nodes
+  mutable std::unique_ptr<lemon_graphs::ShortestPaths> paths_;
+};
+
+}  // namespace
+
+Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
+  Route route;
+  const SegmentGraph& g = in.graph;
+  const StartChoice& start = in.start;
+  if (g.nodes().empty() || (start.state && start.nodes.empty())) return route;  // stuck at a given start
+  const double rho = in.regions.robot_radius();
+  const EdgeMeasures measures = measure_edges(g);
+  const RouteGraph graph(g, in.map.cspace().tolerance());
+  const ComponentLists lists(graph, g.nodes().size());
+  const double width = kSameSweep * in.theta_max;
+  // Edges inside a component are the only ones a walk crosses more than once: the
+  // candidates for coverage are among them.
+  std::vector<char> internal(g.edges().size(), 0);
+  for (std::size_t e = 0; e < g.edges().size(); ++e)
+    internal[e] = graph.component[static_cast<std::size_t>(g.edges()[e].source)] ==
+                  graph.component[static_cast<std::size_t>(g.edges()[e].target)];
+  const std::vector<char> representative = coverage_candidates(g, width, internal, graph.component);
+
+  // The start: the first step's landing node, or the shortest node holding the given
+  // start (a relaxation reaches every node holding that one), or free.
+  int entry = -1;
+  if (start.first_step) {
+    entry = start.first_step->target;
+  } else if (start.state) {
+    for (const int v : start.containing)
+      if (entry < 0 || length_of(g.nodes()[static_cast<std::size_t>(v)]) < length_of(g.nodes()[static_cast<std::size_t>(entry)]))
+        entry = v;
+  }
+  const Chain chain =
+      choose_chain(in, graph, lists, representative, entry >= 0 ? graph.component[static_cast<std::size_t>(entry)] : -1);
+  if (chain.components.empty()) return route;
+  route.components = chain.components;
+
+  // The choice counts every sample an edge adds, however few (Algorithm 1's crossings, its
+  // paths included, reach the smallest slivers too); the reverse delete then drops what
+  // costs most for least within the tolerance.
+  const auto fine_tracker = [&] { return make_coverage_tracker(in.map.environment(), 0.0, in.coverage_grid); };
+  // Regions crossed whatever is chosen: the first step and the transitions.
+  std::vector<StepRegion> fixed;
+  if (start.first_step) fixed.push_back({start.state->p, start.state->q, start.first_step->p, start.first_step->q, rho});
+  for (const std::size_t a : chain.transitions) fixed.push_back(in.regions(static_cast<std::size_t>(graph.arcs[a].edge)));
+
+  // Choice among the edges inside the chain's components.
+  std::vector<std::size_t> candidates;  // edges
+  for (const int c : chain.components)
+    for (const std::size_t a : lists.arcs[static_cast<std::size_t>(c)])
+      if (graph.arcs[a].edge >= 0 && representative[static_cast<std::size_t>(graph.arcs[a].edge)])
+        candidates.push_back(static_cast<std::size_t>(graph.arcs[a].edge));
+  std::sort(candidates.begin(), candidates.end());
+  const double sample_area = in.coverage_grid * in.coverage_grid;
+  const double free_area = in.map.environment().area();
+  const auto cost = [&](std::size_t e) { return measures.length[e] + kSetupMetres; };
+  const std::size_t target_samples =
+      settings.coverage_target ? static_cast<std::size_t>(std::ceil(*settings.coverage_target * free_area / sample_area)) : 0;
+  CoverageTracker tracker = fine_tracker();
+  for (const StepRegion& r : fixed) tracker.add(r);
+  // 1. A pool: each candidate, longest first, kept when it adds coverage (as Algorithm 1
+  //    asks: one count each, which stops as soon as it has enough). The pool's union is every
+  //    candidate's, in about a tenth of them.
+  {
+    CoverageTracker scan = in.new_tracker();
+    for (const StepRegion& r : fixed) scan.add(r);
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [&](std::size_t a, std::size_t b) { return measures.length[a] > measures.length[b]; });
+    std::vector<std::size_t> pool;
+    scan_ahead(
+        candidates.size(), [&](std::size_t i) { return !scan.adds_coverage(in.regions(candidates[i])); },
+        [&](std::size_t i) {
+          const StepRegion r = in.regions(candidates[i]);
+          if (!scan.adds_coverage(r)) return;
+          scan.add(r);
+          pool.push_back(candidates[i]);
+        },
+        in.threads);
+    candidates = std::move(pool);
+  }
+  // 2. Lazy greedy over the pool: most new samples per metre (the edge's length plus the setup) first.
+  // Scores only fall as coverage grows, so a candidate whose fresh score still tops the
+  // queue is the best; its count stops once it has enough to beat the next score.
+  struct Item {
+    double score;
+    std::size_t edge;
+    bool operator<(const Item& o) const { return score != o.score ? score < o.score : edge > o.edge; }
+  };
+  // Each candidate's sample rows, worked out once (in parallel, each in its own slot): the
+  // greedy counts them many times.
+  std::vector<CoverageGrid::SampleRows> rows(candidates.size());
+  {
+    std::atomic<std::size_t> next{0};
+    const auto work = [&] {
+      for (std::size_t i = next++; i < candidates.size(); i = next++) rows[i] = tracker.rows_of(in.regions(candidates[i]));
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < in.threads; ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+  }
+  std::priority_queue<Item> queue;  // Item::edge: the candidate's index
+  for (std::size_t i = 0; i < candidates.size(); ++i) {  // an upper bound: the area of one stadium
+    const std::size_t e = candidates[i];
+    queue.push({(2.0 * rho * measures.length[e] + std::numbers::pi * rho * rho) / sample_area / cost(e), i});
+  }
+  std::vector<std::size_t> chosen;
+  while (!queue.empty()) {
+    if (settings.coverage_target && tracker.covered_samples() >= target_samples) break;
+    const Item top = queue.top();
+    queue.pop();
+    const std::size_t e = candidates[top.edge];
+    const double next = queue.empty() ? 0.0 : queue.top().score;
+    const auto needed = std::max(tracker.enough(), static_cast<std::size_t>(std::ceil(next * cost(e))));
+    const std::size_t gain = tracker.new_samples(rows[top.edge], needed);
+    if (gain < tracker.enough()) continue;
+    const double score = static_cast<double>(gain) / cost(e);
+    if (gain < needed && score < next) {
+      queue.push({score, top.edge});
+      continue;
+    }
+    tracker.add(rows[top.edge]);
+    chosen.push_back(e);
+  }
+  route.covered_samples = tracker.covered_samples();
+
+  // Reverse delete: drop chosen edges, least unique area per metre first, while the samples
+  // given up stay within the tolerance (or above the target).
+  double budget = settings.coverage_target
+                      ? std::max(0.0, static_cast<double>(tracker.covered_samples()) - static_cast<double>(target_samples))
+                      : kToleranceSpent * settings.coverage_tolerance * free_area / sample_area;
+  const auto reverse_delete = [&](std::vector<std::size_t>& tasks, const std::vector<std::size_t>& also_crossed) {
+    CoverageCounts counts(in.map.environment(), in.coverage_grid);
+    for (const StepRegion& r : fixed) counts.add(r);
+    std::vector<char> added(g.edges().size(), 0);
+    for (const std::size_t e : tasks) counts.add(in.regions(e)), added[e] = 1;
+    for (const std::size_t e : also_crossed)
+      if (!added[e]) counts.add(in.regions(e)), added[e] = 1;
+    std::vector<std::pair<double, std::size_t>> order;
+    for (const std::size_t e : tasks) order.push_back({static_cast<double>(counts.unique(in.regions(e))) / cost(e), e});
+    std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<char> dropped(g.edges().size(), 0);
+    for (const auto& [ratio, e] : order) {
+      const StepRegion r = in.regions(e);
+      const double lost = static_cast<double>(counts.unique(r));
+      if (lost > budget) continue;
+      budget -= lost;
+      counts.remove(r);
+      dropped[e] = 1;
+    }
+    std::erase_if(tasks, [&](std::size_t e) { return dropped[e] != 0; });
+  };
+
+  // Order: a rural postman walk per component, joined by the transitions.
+  std::vector<std::unique_ptr<ComponentWalker>> walkers;
+  for (const int c : chain.components)
+    walkers.push_back(std::make_unique<ComponentWalker>(graph, lists.nodes[static_cast<std::size_t>(c)],
+                                                        lists.arcs[static_cast<std::size_t>(c)], g.nodes().size(), measures));
+  const auto interchangeable = [&](std::size_t e) {
+    // Edges from e's source to e's target face, inside the same component, with a heading
+    // within `width` of e's: they cover what e covers, landing in other nodes.
+    const Edge& edge = g.edges()[e];
+    const int face = g.nodes()[static_cast<std::size_t>(edge.target)].face;
+    const int component = graph.component[static_cast<std::size_t>(edge.target)];
+    std::vector<std::size_t> out;
+    const std::size_t first = g.first_out_edge(edge.source);
+    const auto span = g.out_edges(edge.source);
+    for (std::size_t k = 0; k < span.size(); ++k)
+      if (g.nodes()[static_cast<std::size_t>(span[k].target)].face == face &&
+          graph.component[static_cast<std::size_t>(span[k].target)] == component &&
+          std::abs(wrap_angle(span[k].u - edge.u)) <= width)
+        out.push_back(first + k);
+    return out;
+  };
+  const auto walk_chain = [&](const std::vector<std::size_t>& tasks) {
+    std::vector<std::vector<Required>> per(chain.components.size());
+    for (const std::size_t e : tasks) {
+      const int c = graph.component[static_cast<std::size_t>(g.edges()[e].source)];
+      for (std::size_t k = 0; k < chain.components.size(); ++k)
+        if (chain.components[k] == c) per[k].push_back({e, interchangeable(e)});
+    }
+    Route r;
+    int at = entry;
+    for (std::size_t k = 0; k < chain.components.size(); ++k) {
+      const int exit = k + 1 < chain.components.size() ? graph.arcs[chain.transitions[k]].tail : -1;
+      const ComponentWalker::Walk w = walkers[k]->walk(at, exit, per[k]);
+      if (k == 0) r.start_node = w.start;
+      r.steps.insert(r.steps.end(), w.edges.begin(), w.edges.end());
+      if (k + 1 < chain.components.size()) {
+        r.steps.push_back(static_cast<std::size_t>(graph.arcs[chain.transitions[k]].edge));
+        at = graph.arcs[chain.transitions[k]].head;
+      }
+    }
+    return r;
+  };
+
+  reverse_delete(chosen, {});
+  Route walked = walk_chain(chosen);
+  // Deadheads cover too: drop chosen edges they made redundant, then walk again.
+  const std::size_t before = chosen.size();
+  reverse_delete(chosen, walked.steps);
+  if (chosen.size() < before) walked = walk_chain(chosen);
+
+  // A length budget: the longest prefix of the chosen edges (in the order they were chosen:
+  // most useful first) whose walk fits, then the walk cut where the nominal length reaches
+  // the budget.
+  const auto nominal_lengths = [&](const Route& r) {
+    std::vector<double> headings;
+    if (start.first_step) headings.push_back(start.first_step->u);
+    for (const std::size_t e : r.steps) headings.push_back(g.edges()[e].u);
+    const Node& s = g.nodes()[static_cast<std::size_t>(std::max(r.start_node, 0))];
+    return nominal_step_lengths(in.map.rays(), start.state ? start.state->p : middle(s.p, s.q), headings);
+  };
+  const auto total = [](const std::vector<double>& l) { return std::accumulate(l.begin(), l.end(), 0.0); };
+  if (settings.max_length && total(nominal_lengths(walked)) > *settings.max_length) {
+    std::size_t lo = 0, hi = chosen.size();  // the walk of the first lo edges fits
+    while (lo < hi) {
+      const std::size_t mid = (lo + hi + 1) / 2;
+      const Route trial = walk_chain({chosen.begin(), chosen.begin() + static_cast<std::ptrdiff_t>(mid)});
+      if (total(nominal_lengths(trial)) <= *settings.max_length) lo = mid;
+      else hi = mid - 1;
+    }
+    chosen.resize(lo);
+    walked = walk_chain(chosen);
+    const std::vector<double> lengths = nominal_lengths(walked);
+    const std::size_t offset = start.first_step ? 1 : 0;  // the first step is always taken
+    double driven = 0.0;
+    std::size_t keep = 0;
+    for (std::size_t i = 0; i < lengths.size(); ++i) {
+      if (driven + lengths[i] > *settings.max_length) break;
+      driven += lengths[i];
+      if (i >= offset) keep = i + 1 - offset;
+    }
+    walked.steps.resize(keep);
+  }
+
+  route.start_node = walked.start_node;
+  route.steps = std::move(walked.steps);
+  route.forays = static_cast<int>(chosen.size());
+  std::vector<char> seen(g.edges().size(), 0);
+  for (const std::size_t e : route.steps)
+    if (!seen[e]) seen[e] = 1, route.crossed.push_back(e);
+  return route;
+}
+
+}  // namespace surecover

@@ -183,6 +183,52 @@ class Reader {
     return f;
   }
 
+  // `paper`, `adaptive`, or { builder: adaptive, node_budget: 3 }; fields not given keep
+  // the values passed in (the config's, for an environment's override).
+  void graph(const YAML::Node& n, const std::string& key, GraphKind& kind, double& budget) const {
+    const auto builder = [&](const YAML::Node& b, const std::string& k) {
+      try {
+        kind = parse_graph_kind(string(b, k));
+      } catch (const std::invalid_argument& e) {
+        fail(b, k, e.what());
+      }
+    };
+    if (n.IsScalar()) return builder(n, key);
+    if (!n.IsMap()) fail(n, key, "expected paper, adaptive or a mapping like { builder: adaptive, node_budget: 3 }");
+    only_keys(n, {"builder", "node_budget"}, key);
+    if (given(n["builder"])) builder(n["builder"], key + ".builder");
+    if (const YAML::Node b = n["node_budget"]; given(b)) {
+      budget = number(b, key + ".node_budget");
+      if (!(budget >= 1.0 && budget <= 100.0)) fail(b, key + ".node_budget", "must be between 1 and 100 (times the layer nodes)");
+    }
+  }
+
+  // `paper`, `tour`, or { router: tour, coverage_tolerance: 0.001, max_length: 500,
+  // coverage_target: 0.9 }; fields not given keep the values passed in.
+  void route(const YAML::Node& n, const std::string& key, RouteSettings& s) const {
+    const auto router = [&](const YAML::Node& r, const std::string& k) {
+      try {
+        s.router = parse_router(string(r, k));
+      } catch (const std::invalid_argument& e) {
+        fail(r, k, e.what());
+      }
+    };
+    if (n.IsScalar()) return router(n, key);
+    if (!n.IsMap()) fail(n, key, "expected paper, tour or a mapping like { router: tour, max_length: 500 }");
+    only_keys(n, {"router", "coverage_tolerance", "max_length", "coverage_target"}, key);
+    if (given(n["router"])) router(n["router"], key + ".router");
+    if (const YAML::Node t = n["coverage_tolerance"]; given(t)) {
+      s.coverage_tolerance = number(t, key + ".coverage_tolerance");
+      if (!(s.coverage_tolerance >= 0.0 && s.coverage_tolerance < 1.0))
+        fail(t, key + ".coverage_tolerance", "must be a ratio in [0, 1)");
+    }
+    if (const YAML::Node m = n["max_length"]; given(m)) s.max_length = positive(m, key + ".max_length");
+    if (const YAML::Node c = n["coverage_target"]; given(c)) {
+      s.coverage_target = number(c, key + ".coverage_target");
+      if (!(*s.coverage_target > 0.0 && *s.coverage_target <= 1.0)) fail(c, key + ".coverage_target", "must be a ratio in (0, 1]");
+    }
+  }
+
   bool boolean(const YAML::Node& n, const std::string& key) const {
     bool v = false;
     if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) fail(n, key, "expected true or false");
@@ -202,7 +248,7 @@ class Reader {
 BatchConfig parse_batch_config(const std::string& text, const std::filesystem::path& file) {
   const std::string origin = file.string();
   const Reader r(origin);
-  constexpr const char* kKeys = "name, robot, theta_max_deg, layers, environments, output";
+  constexpr const char* kKeys = "name, robot, theta_max_deg, layers, graph, route, environments, output";
   std::optional<YAML::Node> document;
   try {
     document = io::load_one_document(text, origin);  // not YAML::LoadAll: see io/yaml_errors.h
@@ -219,7 +265,7 @@ BatchConfig parse_batch_config(const std::string& text, const std::filesystem::p
     throw InputError(io::located_message(origin, std::max(m.line + 1, 1), std::max(m.column + 1, 1), "",
                                          std::string("expected a mapping with keys ") + kKeys));
   }
-  r.only_keys(root, {"name", "robot", "theta_max_deg", "layers", "environments", "output"}, "");
+  r.only_keys(root, {"name", "robot", "theta_max_deg", "layers", "graph", "route", "environments", "output"}, "");
   BatchConfig config;
   config.file = file;
   config.sha256 = sha256_hex(text);
@@ -239,6 +285,11 @@ BatchConfig parse_batch_config(const std::string& text, const std::filesystem::p
   const std::vector<double> thetas = r.thetas(r.require(root, "theta_max_deg", ""), "theta_max_deg");
   std::vector<Layer> layers = table_one_layers();
   if (const YAML::Node l = root["layers"]; Reader::given(l)) layers = r.layers(l, "layers");
+  GraphKind graph = GraphKind::kAdaptive;
+  double node_budget = AdaptiveGraphSettings{}.node_budget;
+  if (const YAML::Node g = root["graph"]; Reader::given(g)) r.graph(g, "graph", graph, node_budget);
+  RouteSettings route;
+  if (const YAML::Node t = root["route"]; Reader::given(t)) r.route(t, "route", route);
 
   const YAML::Node envs = r.require(root, "environments", "");
   if (!envs.IsSequence() || envs.size() == 0) r.fail(envs, "environments", "expected a non-empty list");
@@ -247,7 +298,8 @@ BatchConfig parse_batch_config(const std::string& text, const std::filesystem::p
     const YAML::Node e = envs[i];
     const std::string where = "environments[" + std::to_string(i) + "]";
     if (!e.IsMap()) r.fail(e, where, "expected a mapping like { name: maze, map: ../maps/maze.yaml }");
-    r.only_keys(e, {"name", "map", "start", "radius", "layers", "theta_max_deg", "cell_size", "simplify", "component"},
+    r.only_keys(e, {"name", "map", "start", "radius", "layers", "graph", "route", "theta_max_deg", "cell_size", "simplify",
+                    "component"},
                 where);
     EnvironmentSpec spec;
     spec.name = r.string(r.require(e, "name", where), where + ".name");
@@ -266,6 +318,11 @@ BatchConfig parse_batch_config(const std::string& text, const std::filesystem::p
     if (Reader::given(e["start"])) spec.start = r.point(e["start"], where + ".start");
     spec.radius = Reader::given(e["radius"]) ? r.positive(e["radius"], where + ".radius") : radius;
     spec.layers = Reader::given(e["layers"]) ? r.layers(e["layers"], where + ".layers") : layers;
+    spec.graph = graph;
+    spec.node_budget = node_budget;
+    if (Reader::given(e["graph"])) r.graph(e["graph"], where + ".graph", spec.graph, spec.node_budget);
+    spec.route = route;
+    if (Reader::given(e["route"])) r.route(e["route"], where + ".route", spec.route);
     spec.theta_max_deg =
         Reader::given(e["theta_max_deg"]) ? r.thetas(e["theta_max_deg"], where + ".theta_max_deg") : thetas;
     if (Reader::given(e["cell_size"])) spec.grid.cell_size = r.number(e["cell_size"], where + ".cell_size");

@@ -3,7 +3,8 @@
 #pragma once
 
 #include "io/grid_map_settings.h"
-#include "planner/graph/layers.h"
+#include "planner/graph/graph_settings.h"
+#include "planner/plan/route_settings.h"
 #include "planner/geometry/vec2.h"
 
 #include <filesystem>
@@ -20,6 +21,9 @@ struct EnvironmentSpec {
   std::optional<Vec2> start;         // known start state, metres
   double radius = 0.3;               // robot radius rho, metres
   std::vector<Layer> layers;         // segment layers
+  GraphKind graph = GraphKind::kAdaptive;                      // graph builder
+  double node_budget = AdaptiveGraphSettings{}.node_budget;   // adaptive: nodes per layer node
+  RouteSettings route;               // router, tolerance, budgets
   std::vector<double> theta_max_deg; // error bounds, degrees, ascending, unique
   io::GridMapSettings grid;          // how a ROS or Moving AI map becomes W (checked)
 };

@@ -87,7 +87,10 @@ PlannerOptions planner_options(const EnvironmentSpec& spec, const LoadedMap& map
   PlannerOptions o;
   o.robot_radius = spec.radius;
   o.theta_max = theta_deg * std::numbers::pi / 180.0;
-  o.layers = spec.layers;
+  o.graph.layers = spec.layers;
+  o.graph.kind = spec.graph;
+  o.graph.adaptive.node_budget = spec.node_budget;
+  o.route = spec.route;
   o.start = spec.start ? spec.start : (map.map ? map.map->start : std::nullopt);
   return o;
 }
@@ -119,13 +122,17 @@ std::string input_hash(const EnvironmentSpec& spec, const LoadedMap& map, double
   line("coverage_grid", io::format_double(o.coverage_grid));
   line("points", std::to_string(o.points_per_circle) + " " + std::to_string(o.envelope_points_per_circle));
   text += "\nlayers";
-  for (const Layer& l : o.layers) {
+  for (const Layer& l : o.graph.layers) {
     text += ' ';
     text += io::format_double(l.length);
     text += ':';
     text += io::format_double(l.max_offset);
   }
   if (o.start) line("start", io::format_double(o.start->x()) + "," + io::format_double(o.start->y()));
+  line("graph", graph_kind_name(o.graph.kind) + " " + io::format_double(o.graph.adaptive.node_budget));
+  line("route", router_name(o.route.router) + " " + io::format_double(o.route.coverage_tolerance) + " " +
+                    (o.route.max_length ? io::format_double(*o.route.max_length) : "-") + " " +
+                    (o.route.coverage_target ? io::format_double(*o.route.coverage_target) : "-"));
   return sha256_hex(text);
 }
 
@@ -254,6 +261,11 @@ JobRecord run_job(const BatchConfig& config, const Job& job, const LoadedMap& ma
     r.edges = result.edges;
     r.steps = result.steps.size();
     r.plan_length = result.plan_length;
+    r.lawnmower_ratio = result.lawnmower_ratio;
+    r.length_to_90 = result.length_to_90;
+    r.length_to_99 = result.length_to_99;
+    r.graph = graph_kind_name(result.graph);
+    r.route = router_name(result.router);
     r.timings_s = result.timings_s;
     if (validation) {
       const auto tv = std::chrono::steady_clock::now();

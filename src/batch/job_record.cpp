@@ -20,7 +20,7 @@ void sort_records(std::vector<JobRecord>& records) {
 
 // Planner phases reported in timings.csv, in this order.
 const std::vector<std::string>& phases() {
-  static const std::vector<std::string> p = {"cspace", "graph", "start", "all_pairs", "forays",
+  static const std::vector<std::string> p = {"cspace", "graph", "start", "all_pairs", "forays", "route",
                                               "union", "envelope", "total", "wall"};
   return p;
 }
@@ -46,6 +46,11 @@ nlohmann::ordered_json to_json(const JobRecord& r) {
           {"edges", r.edges},
           {"steps", r.steps},
           {"plan_length", r.plan_length},
+          {"lawnmower_ratio", r.lawnmower_ratio},
+          {"length_to_90", r.length_to_90},
+          {"length_to_99", r.length_to_99},
+          {"graph", r.graph},
+          {"route", r.route},
           {"timings_s", timings}};
   if (r.validation) {
     const JobValidation& v = *r.validation;
@@ -75,6 +80,12 @@ JobRecord record_from_json(const nlohmann::json& j) {
   r.edges = j.at("edges").get<std::size_t>();
   r.steps = j.at("steps").get<std::size_t>();
   r.plan_length = j.at("plan_length").get<double>();
+  // Fields of later versions: absent from records written before them.
+  r.lawnmower_ratio = j.value("lawnmower_ratio", 0.0);
+  r.length_to_90 = j.value("length_to_90", 0.0);
+  r.length_to_99 = j.value("length_to_99", 0.0);
+  r.graph = j.value("graph", std::string());
+  r.route = j.value("route", std::string());
   for (const auto& [k, v] : j.at("timings_s").items()) r.timings_s[k] = v.get<double>();
   if (j.contains("validation")) {
     const auto& v = j.at("validation");
@@ -134,7 +145,7 @@ std::string summary_csv(std::vector<JobRecord> records) {
   sort_records(records);
   std::string out =
       "environment,theta_max_deg,radius,status,coverage_ratio,ccr_area,free_area,envelope_ratio,"
-      "nodes,edges,steps,plan_length,error";
+      "nodes,edges,steps,plan_length,lawnmower_ratio,length_to_90,length_to_99,graph,route,error";
   const bool validated = std::any_of(records.begin(), records.end(), [](const JobRecord& r) { return r.validation.has_value(); });
   out += validated ? ",validation_trials,validation_points,violations\n" : "\n";
   for (const JobRecord& r : records) {
@@ -145,7 +156,8 @@ std::string summary_csv(std::vector<JobRecord> records) {
            format_double(r.radius) + "," + r.status + "," + num(r.coverage_ratio) + "," +
            num(r.ccr_area) + "," + num(r.free_area) + "," + num(r.envelope_ratio) + "," +
            count(r.nodes) + "," + count(r.edges) + "," + count(r.steps) + "," +
-           num(r.plan_length) + "," + csv_field(r.error);
+           num(r.plan_length) + "," + num(r.lawnmower_ratio) + "," + num(r.length_to_90) + "," +
+           num(r.length_to_99) + "," + csv_field(r.graph) + "," + csv_field(r.route) + "," + csv_field(r.error);
     if (validated) {
       out += r.validation ? "," + std::to_string(r.validation->trials_run) + "," +
                                 std::to_string(r.validation->points) + "," +

@@ -45,6 +45,11 @@ struct JobRecord {
   std::size_t edges = 0;
   std::size_t steps = 0;
   double plan_length = 0.0;
+  double lawnmower_ratio = 0.0;       // plan_length / (ccr_area / 2 rho)
+  double length_to_90 = 0.0;          // metres until 90 % of the final CCR is covered
+  double length_to_99 = 0.0;
+  std::string graph;                  // the graph builder used: "paper" or "adaptive"
+  std::string route;                  // the router used: "paper" or "tour"
   std::map<std::string, double> timings_s;  // planner phases, plus "wall"
   std::optional<JobValidation> validation;  // with batch --validate
 };

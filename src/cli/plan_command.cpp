@@ -32,6 +32,12 @@ struct PlanArgs {
   int points_per_circle = 64;
   int threads = 0;
   std::vector<std::string> layers;
+  std::string graph = "adaptive";
+  std::string route = "tour";
+  double node_budget = AdaptiveGraphSettings{}.node_budget;
+  double coverage_tolerance = RouteSettings{}.coverage_tolerance;
+  std::optional<double> max_length;
+  std::optional<double> coverage_target;
   io::GridMapSettings map_options;  // how a grid map becomes W
 };
 
@@ -92,6 +98,20 @@ int run_plan(const PlanArgs& args) {
                            io::format_double(extent.y()) + " m) is narrower than the robot (--radius " +
                            io::format_double(args.radius) + " m)");
     PlannerOptions options;
+    try {
+      options.graph.kind = parse_graph_kind(args.graph);
+    } catch (const std::invalid_argument& e) {
+      throw io::InputError(std::string("--graph: ") + e.what());
+    }
+    try {
+      options.route.router = parse_router(args.route);
+    } catch (const std::invalid_argument& e) {
+      throw io::InputError(std::string("--route: ") + e.what());
+    }
+    options.graph.adaptive.node_budget = args.node_budget;
+    options.route.coverage_tolerance = args.coverage_tolerance;
+    options.route.max_length = args.max_length;
+    options.route.coverage_target = args.coverage_target;
     options.robot_radius = args.radius;
     options.theta_max = args.theta_max_deg * std::numbers::pi / 180.0;
     options.reference = args.reference;
@@ -99,7 +119,7 @@ int run_plan(const PlanArgs& args) {
     options.points_per_circle = args.points_per_circle;
     options.threads = args.threads > 0 ? args.threads
                                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    if (!layers.empty()) options.layers = layers;
+    if (!layers.empty()) options.graph.layers = layers;
     options.start = start ? start : map.start;
     PlanResult result;
     try {
@@ -135,7 +155,18 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", args->out, "Output directory (plan.json, ccr.wkt, ccr.geojson, envelope.wkt)")->required();
   cmd->add_option("--radius", args->radius, "Robot radius rho, metres")->capture_default_str();
   cmd->add_option("--start", args->start, "Known start X,Y on the boundary of C (default: the map's start, else chosen)");
-  cmd->add_flag("--reference", args->reference, "Use the paper's literal variant (Floyd-Warshall, edge-by-edge union)");
+  cmd->add_flag("--reference", args->reference,
+                "The paper's literal variant (implies --graph paper --route paper): Floyd-Warshall, edge-by-edge union");
+  cmd->add_option("--graph", args->graph, "Graph builder: adaptive (default) or paper (Table I layers only)")
+      ->capture_default_str();
+  cmd->add_option("--route", args->route, "Router: tour (default: one walk, no return trips) or paper (Algorithm 1)")
+      ->capture_default_str();
+  cmd->add_option("--node-budget", args->node_budget, "Adaptive graph: at most this many nodes per Table I node")
+      ->capture_default_str();
+  cmd->add_option("--coverage-tolerance", args->coverage_tolerance,
+                  "Tour: coverage ratio it may give up to shorten the plan")->capture_default_str();
+  cmd->add_option("--max-length", args->max_length, "Tour: the best plan within this many metres of driving");
+  cmd->add_option("--coverage-target", args->coverage_target, "Tour: the shortest plan covering this ratio of W");
   cmd->add_option("--min-gain", args->min_gain, "Area an edge must add to the CCR to be crossed, m^2")->capture_default_str();
   cmd->add_option("--points-per-circle", args->points_per_circle, "Vertices of a full circle in stadium polygons")->capture_default_str();
   cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)");

@@ -68,11 +68,14 @@ json plan_header_json(const std::string& map_name, const Environment& environmen
                       const PlannerOptions& options, const PlanResult& result) {
   json steps = json::array();
   json layers = json::array();
-  for (const Layer& l : options.layers) layers.push_back(json::array({l.length, l.max_offset}));
+  for (const Layer& l : options.graph.layers) layers.push_back(json::array({l.length, l.max_offset}));
   json timings = json::object();
   for (const auto& [phase, seconds] : result.timings_s) timings[phase] = seconds;
   json peak_memory = json::object();
   for (const auto& [phase, mib] : result.peak_rss_mib) peak_memory[phase] = mib;
+  json curve = json::array();
+  for (const CoveragePoint& c : result.coverage_curve) curve.push_back(json::array({c.step, c.length, c.covered}));
+  const auto optional_number = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
   return {
       {"format", kPlanFormat},
       {"map_name", map_name},
@@ -87,15 +90,35 @@ json plan_header_json(const std::string& map_name, const Environment& environmen
       {"envelope_area", result.envelope_area},
       {"envelope_ratio", result.envelope_area / result.free_area},
       {"plan_length", result.plan_length},
-      {"graph", {{"nodes", result.nodes}, {"edges", result.edges},
+      {"lawnmower_ratio", result.lawnmower_ratio},
+      {"length_to_90", result.length_to_90},
+      {"length_to_99", result.length_to_99},
+      {"graph", {{"builder", graph_kind_name(result.graph)},
+                 {"nodes", result.nodes}, {"edges", result.edges},
+                 {"layer_nodes", result.graph_report.layer_nodes},
+                 {"face_nodes", result.graph_report.face_nodes},
+                 {"corner_nodes", result.graph_report.corner_nodes},
+                 {"landing_nodes", result.graph_report.landing_nodes},
+                 {"landing_rounds", result.graph_report.landing_rounds},
                  {"start_node", result.start_node},
                  {"start_component_nodes", result.start_component_nodes},
                  {"start_rule", result.start_rule},
                  {"forays", result.forays},
                  {"regions_built", result.regions_built}}},
+      {"route", {{"router", router_name(result.router)},
+                 {"coverage_tolerance", options.route.coverage_tolerance},
+                 {"max_length", optional_number(options.route.max_length)},
+                 {"coverage_target", optional_number(options.route.coverage_target)},
+                 {"chosen_edges", result.chosen_edges},
+                 {"components_visited", result.components_visited}}},
+      {"coverage_curve", curve},
       {"cspace", {{"area", result.cspace_area}, {"faces", result.cspace_faces},
                   {"arcs", result.cspace_arcs}, {"components", result.cspace_components}}},
-      {"parameters", {{"layers", layers}, {"min_gain", options.min_gain},
+      {"parameters", {{"layers", layers},
+                      {"graph", graph_kind_name(options.graph.kind)},
+                      {"node_budget", options.graph.adaptive.node_budget},
+                      {"route", router_name(options.route.router)},
+                      {"min_gain", options.min_gain},
                       {"points_per_circle", options.points_per_circle},
                       {"envelope_points_per_circle", options.envelope_points_per_circle},
                       {"reference", options.reference}}},

@@ -128,13 +128,17 @@ TEST_F(BatchRunner, ResultDirectoryHasEveryFile) {
       EXPECT_TRUE(r.timings_s.count("wall"));
       EXPECT_TRUE(r.timings_s.count("total"));
       const std::vector<std::string> fields = split_csv_simple(summary[row]);
-      ASSERT_EQ(fields.size(), 13u) << summary[row];
+      ASSERT_EQ(fields.size(), 18u) << summary[row];
       EXPECT_EQ(fields[0], env);
       EXPECT_EQ(std::stod(fields[1]), theta);
       EXPECT_EQ(fields[3], "ok");
       EXPECT_EQ(std::stod(fields[4]), r.coverage_ratio);
       EXPECT_EQ(std::stoul(fields[10]), r.steps);
-      EXPECT_EQ(fields[12], "");
+      EXPECT_EQ(std::stod(fields[12]), r.lawnmower_ratio);
+      EXPECT_EQ(std::stod(fields[12]), plan["lawnmower_ratio"].get<double>());
+      EXPECT_EQ(fields[15], "adaptive");
+      EXPECT_EQ(fields[16], "tour");
+      EXPECT_EQ(fields[17], "");
       EXPECT_EQ(timings[row].rfind(fields[0] + "," + fields[1] + ",ok,", 0), 0u) << timings[row];
       ++row;
     }

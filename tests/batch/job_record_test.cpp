@@ -29,6 +29,11 @@ JobRecord ok_record(const std::string& env, std::size_t index, double theta) {
   r.edges = 13448;
   r.steps = 7799;
   r.plan_length = 21902.753535320888;
+  r.lawnmower_ratio = 420.5;
+  r.length_to_90 = 900.25;
+  r.length_to_99 = 1800.5;
+  r.graph = "adaptive";
+  r.route = "tour";
   r.timings_s = {{"cspace", 1.9884e-05}, {"union", 0.447333505}, {"total", 0.6}, {"wall", 0.65}};
   return r;
 }
@@ -73,7 +78,7 @@ std::vector<std::string> lines(const std::string& text) {
 
 const std::string kSummaryHeader =
     "environment,theta_max_deg,radius,status,coverage_ratio,ccr_area,free_area,envelope_ratio,nodes,edges,steps,"
-    "plan_length,error";
+    "plan_length,lawnmower_ratio,length_to_90,length_to_99,graph,route,error";
 
 TEST(JobRecord, JsonRoundTripIsExact) {
   for (const JobRecord& r : {ok_record("square", 3, 2.25), failed_record("bad \"map\", x", 0, 0.5, "m.yaml:1:2: outer: no")}) {
@@ -107,15 +112,15 @@ TEST(SummaryCsv, HeaderHasExactlyTheDocumentedColumns) {
   ASSERT_EQ(l.size(), 2u);
   EXPECT_EQ(l[0], kSummaryHeader);
   EXPECT_EQ(l[1], "square,1,0.3,ok,0.9771276969004835,15.634043150407736,16,0.30000000000000004,224,13448,7799,"
-                  "21902.753535320888,");
+                  "21902.753535320888,420.5,900.25,1800.5,adaptive,tour,");
 }
 
 TEST(SummaryCsv, FailedRowsHaveTheErrorAndNoNumbers) {
   const std::vector<std::string> l = lines(summary_csv({failed_record("bad", 1, 2.5, "bad.yaml: cannot read: gone")}));
   ASSERT_EQ(l.size(), 2u);
-  EXPECT_EQ(l[1], "bad,2.5,0.3,failed,,,,,,,,,bad.yaml: cannot read: gone");
+  EXPECT_EQ(l[1], "bad,2.5,0.3,failed,,,,,,,,,,,,,,bad.yaml: cannot read: gone");
   const std::vector<std::string> q = lines(summary_csv({failed_record("bad", 1, 2.5, "a.yaml:3:4: outer: x, y")}));
-  EXPECT_EQ(q[1], "bad,2.5,0.3,failed,,,,,,,,,\"a.yaml:3:4: outer: x, y\"");
+  EXPECT_EQ(q[1], "bad,2.5,0.3,failed,,,,,,,,,,,,,,\"a.yaml:3:4: outer: x, y\"");
 }
 
 TEST(SummaryCsv, RowsSortedByEnvironmentOrderThenThetaWhateverTheInputOrder) {
@@ -139,10 +144,10 @@ TEST(SummaryCsv, RowsSortedByEnvironmentOrderThenThetaWhateverTheInputOrder) {
 TEST(TimingsCsv, OneColumnPerPhaseAndEmptyWhenUnknown) {
   const std::vector<std::string> l = lines(timings_csv({ok_record("square", 0, 1), failed_record("bad", 1, 1, "x")}));
   ASSERT_EQ(l.size(), 3u);
-  EXPECT_EQ(l[0], "environment,theta_max_deg,status,cspace_s,graph_s,start_s,all_pairs_s,forays_s,union_s,envelope_s,"
-                  "total_s,wall_s");
-  EXPECT_EQ(l[1], "square,1,ok,1.9884e-05,,,,,0.447333505,,0.6,0.65");
-  EXPECT_EQ(l[2], "bad,1,failed,,,,,,,,,0.001");
+  EXPECT_EQ(l[0], "environment,theta_max_deg,status,cspace_s,graph_s,start_s,all_pairs_s,forays_s,route_s,union_s,"
+                  "envelope_s,total_s,wall_s");
+  EXPECT_EQ(l[1], "square,1,ok,1.9884e-05,,,,,,0.447333505,,0.6,0.65");
+  EXPECT_EQ(l[2], "bad,1,failed,,,,,,,,,,0.001");
 }
 
 TEST(CsvField, QuotesOnlyWhenNeeded) {

@@ -2,6 +2,7 @@
 // output files and exits 0; every bad input exits 2 with one line on stderr naming the
 // culprit and leaves no output behind; results on two small maps match tests/golden/.
 #include "batch/batch_test_support.h"
+#include "batch/hashing.h"
 #include "io/temp_dir.h"
 #include "io/wkt.h"
 #include "support/claimed_plan.h"
@@ -117,14 +118,17 @@ json golden_summary(const std::string& map, const json& plan) {
                 {"theta_max_deg", plan["theta_max_deg"]},
                 {"steps", plan["steps"].size()},
                 {"graph_nodes", plan["graph"]["nodes"]},
-                {"graph_edges", plan["graph"]["edges"]}};
+                {"graph_edges", plan["graph"]["edges"]},
+                {"graph_builder", plan["graph"]["builder"]},
+                {"router", plan["route"]["router"]}};
   g["relative_tolerance"] = 1e-9;
   g["approx"] = {{"ccr_area", plan["ccr_area"]},
                  {"free_area", plan["free_area"]},
                  {"coverage_ratio", plan["coverage_ratio"]},
                  {"envelope_area", plan["envelope_area"]},
                  {"start_x", plan["start"][0]},
-                 {"start_y", plan["start"][1]}};
+                 {"start_y", plan["start"][1]},
+                 {"plan_length", plan["plan_length"]}};
   return g;
 }
 
@@ -166,6 +170,32 @@ TEST_F(PlanCommand, GoldenLShapeAtOneDegree) {
   const Planned& p = planned("maps/small/l_shape.yaml");
   ASSERT_EQ(p.run.exit_code, 0) << p.run.err;
   check_golden("maps/small/l_shape.yaml", "plan_l_shape_1deg.json", p.dir);
+}
+
+// The paper's literal variant is the fidelity baseline: its plans stay byte-identical to the
+// planner's before the pipeline of stages (tests/golden/reference_plans.json).
+TEST(PlanCommandReference, ReferencePlansAreByteIdenticalToThePapersImplementation) {
+  const json recorded = json::parse(testing::slurp(repo_path("tests/golden/reference_plans.json")));
+  ASSERT_EQ(recorded["plans"].size(), 5u);
+  for (const json& r : recorded["plans"]) {
+    const std::string map = r["map"].get<std::string>();
+    const std::string theta = r["theta_max_deg"].get<std::string>();
+    SCOPED_TRACE(map + " at " + theta);
+    TempDir dir;
+    const Outcome run = testing::run_surecover(
+        {"plan", repo_path(map), "--theta-max", theta, "--reference", "--threads", "2", "--out", (dir / "out").string()}, dir.path());
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const std::string text = testing::slurp(dir / "out" / "plan.json");
+    const std::size_t from = text.find("\n \"steps\": [");
+    ASSERT_NE(from, std::string::npos);
+    const std::size_t to = text.find("\n ],", from);
+    ASSERT_NE(to, std::string::npos);
+    EXPECT_EQ(batch::sha256_hex(text.substr(from, to - from)), r["steps"].get<std::string>());
+    EXPECT_EQ(batch::sha256_hex(testing::slurp(dir / "out" / "ccr.wkt")), r["ccr_wkt"].get<std::string>());
+    const json plan = json::parse(text);
+    EXPECT_EQ(plan["graph"]["builder"], "paper");
+    EXPECT_EQ(plan["route"]["router"], "paper");
+  }
 }
 
 // ---------------------------------------------------------------------------------------

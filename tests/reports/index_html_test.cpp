@@ -102,7 +102,7 @@ TEST(IndexHtml, FailedJobsAreListedWithTheirErrors) {
   const std::size_t line = csv.find("\nsquare,3,");
   ASSERT_NE(line, std::string::npos);
   const std::size_t end = csv.find('\n', line + 1);
-  csv.replace(line + 1, end - line - 1, "square,3,0.3,failed,,,,,,,,,\"no safe action <from> start\"");
+  csv.replace(line + 1, end - line - 1, "square,3,0.3,failed,,,,,,,,,,,,,,\"no safe action <from> start\"");
   io::write_file_atomically(dir / "summary.csv", csv);
   ASSERT_EQ(run_surecover({"report", dir.string(), "--quiet"}, scratch.path()).exit_code, 0);
   const std::string html = slurp(dir / "index.html");

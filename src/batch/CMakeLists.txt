@@ -2,7 +2,7 @@
 set(version_cpp ${PROJECT_BINARY_DIR}/generated/surecover_version.cpp)
 add_custom_target(surecover_version_file
   COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${version_cpp}
-          -DFALLBACK=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
+          -DPACKAGE=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
   BYPRODUCTS ${version_cpp}
   COMMENT "Reading the tool version from git describe")
 surecover_library(surecover_batch

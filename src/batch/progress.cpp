@@ -25,23 +25,31 @@ Progress::Progress(ProgressMode mode, std::size_t total)
 }
 
 void Progress::finished(const JobRecord& r, bool skipped) {
-  if (mode_ == ProgressMode::kQuiet) return;
   const std::lock_guard lock(mutex_);
   ++finished_;
-  if (r.status != "ok") ++failed_;
+  const bool failed = r.status != "ok";
+  if (failed) ++failed_;
+  const std::string job = r.environment + " theta " + io::format_double(r.theta_max_deg) + ": ";
+  const std::string failure = failed ? "FAILED: " + r.error : "";
+  if (mode_ == ProgressMode::kQuiet) {
+    if (failed) std::fprintf(stderr, "surecover batch: %s%s\n", job.c_str(), failure.c_str());
+    return;
+  }
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   if (mode_ == ProgressMode::kLines) {
-    std::string line = "surecover batch: [" + std::to_string(finished_) + "/" + std::to_string(total_) + "] " +
-                       r.environment + " theta " + io::format_double(r.theta_max_deg) + ": ";
+    std::string line = "surecover batch: [" + std::to_string(finished_) + "/" + std::to_string(total_) + "] " + job;
     if (skipped) line += "up to date";
-    else if (r.status == "ok") {
+    else if (!failed) {
       char buffer[64];
       std::snprintf(buffer, sizeof buffer, "coverage %.4f, %.1f s", r.coverage_ratio, r.timings_s.count("wall") ? r.timings_s.at("wall") : 0.0);
       line += buffer;
-    } else line += "FAILED: " + r.error;
+    } else line += failure;
     std::fprintf(stderr, "%s\n", line.c_str());
     return;
   }
+  // The bar is redrawn in place; a failure is printed on its own line above it (erasing the
+  // bar first: "\r" then ANSI erase-line, this being a terminal).
+  if (failed) std::fprintf(stderr, "\r\033[Ksurecover batch: %s%s\n", job.c_str(), failure.c_str());
   const int width = 30;
   const int filled = total_ ? static_cast<int>(width * finished_ / total_) : width;
   const double eta = finished_ ? elapsed / static_cast<double>(finished_) * static_cast<double>(total_ - finished_) : 0.0;

@@ -1,5 +1,6 @@
 // Purpose: progress of a batch on stderr: a bar with counts and ETA on a terminal, one
-// plain line per finished job otherwise (CI logs), or nothing.
+// plain line per finished job otherwise (CI logs), or nothing; a failed job's one-line
+// error always.
 #pragma once
 
 #include "batch/job_record.h"
@@ -9,6 +10,7 @@
 
 namespace surecover::batch {
 
+// kQuiet hides progress, not failures: every mode prints a failed job's error line.
 enum class ProgressMode { kAuto, kBar, kLines, kQuiet };
 
 class Progress {

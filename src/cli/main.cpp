@@ -6,6 +6,7 @@
 #include "cli/render_command.h"
 #include "cli/report_command.h"
 #include "cli/validate_command.h"
+#include "cli/version_command.h"
 
 #include <CLI/CLI.hpp>
 
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   surecover::cli::add_validate_command(app, exit_code);
   surecover::cli::add_report_command(app, exit_code);
   surecover::cli::add_diff_command(app, exit_code);
+  surecover::cli::add_version_command(app);
   // CLI11 reports an unknown first word only as "A subcommand is required": name it.
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;

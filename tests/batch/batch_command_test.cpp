@@ -129,10 +129,15 @@ TEST_F(BatchCommand, FailingEnvironmentsExitOneAndTheOthersAreComplete) {
   expect_complete_runs(out);
   expect_no_temporaries(out);
 
-  // --quiet: no progress and no report, same exit code.
+  // --quiet hides progress and the report, not failures: one line per failed job on
+  // stderr, naming the environment and the map, none for the job that succeeded.
   const Outcome q = surecover({"batch", config.string(), "--out", (dir_ / "quiet").string(), "--jobs", "2", "--quiet"});
   EXPECT_EQ(q.exit_code, 1);
-  EXPECT_TRUE(q.err.empty()) << q.err;
+  EXPECT_EQ(testing::line_count(q.err), 3u) << q.err;
+  for (const auto& [env, map] : {std::pair<std::string, std::string>{"invalid", invalid}, {"missing", missing}, {"narrow", narrow}})
+    EXPECT_NE(q.err.find("surecover batch: " + env + " theta 4: FAILED: " + map), std::string::npos) << map << " not in: " << q.err;
+  EXPECT_EQ(q.err.find("square"), std::string::npos) << q.err;
+  EXPECT_EQ(q.err.find('['), std::string::npos) << "progress counter with --quiet: " << q.err;
   EXPECT_TRUE(q.out.empty()) << q.out;
   EXPECT_EQ(slurp(dir_ / "quiet/summary.csv"), summary);
 }

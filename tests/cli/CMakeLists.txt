@@ -1,5 +1,5 @@
 # Purpose: end-to-end tests of the command line: build/surecover run as a subprocess.
-surecover_test(cli_test SOURCES plan_command_test.cpp DEPS surecover_io)
+surecover_test(cli_test SOURCES plan_command_test.cpp DEPS surecover_io surecover_batch)
 add_dependencies(cli_test surecover)
 # `surecover import` and the map formats of `surecover plan`.
 surecover_test(cli_import_test SOURCES import_command_test.cpp DEPS surecover_io)

@@ -2,6 +2,7 @@
 // output files and exits 0; every bad input exits 2 with one line on stderr naming the
 // culprit and leaves no output behind; results on two small maps match tests/golden/.
 #include "batch/batch_test_support.h"
+#include "batch/version.h"
 #include "io/temp_dir.h"
 #include "io/wkt.h"
 #include "support/claimed_plan.h"
@@ -18,6 +19,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <regex>
 #include <set>
 #include <string>
 #include <vector>
@@ -298,6 +300,26 @@ TEST(PlanCommandHelp, HelpExitsZero) {
   const Outcome r = run_surecover({"plan", "--help"}, dir);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("--theta-max"), std::string::npos) << r.out;
+}
+
+// `surecover --version` and `surecover version`: one line, "surecover MAJOR.MINOR.PATCH"
+// then the build's git description in parentheses when it differs, exit 0.
+TEST(VersionCommand, FlagAndSubcommandPrintTheVersion) {
+  TempDir dir;
+  const std::string package = batch::package_version();
+  EXPECT_TRUE(std::regex_match(package, std::regex("[0-9]+\\.[0-9]+\\.[0-9]+"))) << package;
+  const std::string build = batch::tool_version();
+  const std::string expected = "surecover " + package + (build == package ? "" : " (" + build + ")") + "\n";
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"--version"}, std::vector<std::string>{"version"}}) {
+    const Outcome r = run_surecover(args, dir);
+    EXPECT_EQ(r.exit_code, 0) << args[0] << ": " << r.err;
+    EXPECT_EQ(r.out, expected) << args[0];
+    EXPECT_TRUE(r.err.empty()) << args[0] << ": " << r.err;
+  }
+  // Arguments after the subcommand are refused like anywhere else.
+  const Outcome extra = run_surecover({"version", "extra"}, dir);
+  EXPECT_EQ(extra.exit_code, 2) << extra.out;
+  EXPECT_EQ(line_count(extra.err), 1u) << extra.err;
 }
 
 }  // namespace

@@ -5,11 +5,10 @@
 #include "cli/map_options.h"
 #include "io/input_error.h"
 #include "io/map_reader.h"
-#include "io/number_format.h"
+#include "io/plan_front_end.h"
 #include "io/plan_writer.h"
 #include "planner/plan/planner.h"
 
-#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -73,10 +72,8 @@ int run_plan(const PlanArgs& args) {
   try {
     // Arguments first (cheap), then the map, then planning; outputs only once planning
     // succeeded, so a failure leaves no output directory or partial files behind.
-    if (!(args.theta_max_deg > 0.0 && args.theta_max_deg < 90.0))
-      throw io::InputError("--theta-max: must be in (0, 90) degrees, got " + io::format_double(args.theta_max_deg));
-    if (!(args.radius > 0.0) || !std::isfinite(args.radius))
-      throw io::InputError("--radius: must be a positive number of metres, got " + io::format_double(args.radius));
+    io::check_theta_max_deg(args.theta_max_deg, "--theta-max");
+    io::check_robot_radius(args.radius, "--radius");
     std::optional<Vec2> start;
     if (!args.start.empty()) start = parse_point(args.start, "--start");
     std::vector<Layer> layers;
@@ -84,13 +81,7 @@ int run_plan(const PlanArgs& args) {
     check_output_dir(args.out);
 
     const io::MapFile map = io::read_map(args.map, checked_map_options(args.map_options, args.radius));
-    // A disk wider than the map's bounding box fits nowhere; said here because a radius
-    // like 1e300 overflows the geometry library before the planner can say it.
-    const Vec2 extent = map.environment.max_corner() - map.environment.min_corner();
-    if (2.0 * args.radius > std::min(extent.x(), extent.y()))
-      throw io::InputError(args.map + ": the map (" + io::format_double(extent.x()) + " x " +
-                           io::format_double(extent.y()) + " m) is narrower than the robot (--radius " +
-                           io::format_double(args.radius) + " m)");
+    io::check_robot_fits(map.environment, args.map, args.radius, "--radius");
     PlannerOptions options;
     options.robot_radius = args.radius;
     options.theta_max = args.theta_max_deg * std::numbers::pi / 180.0;
@@ -101,12 +92,7 @@ int run_plan(const PlanArgs& args) {
                                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     if (!layers.empty()) options.layers = layers;
     options.start = start ? start : map.start;
-    PlanResult result;
-    try {
-      result = plan_coverage(map.environment, options);
-    } catch (const GeometryError& e) {
-      throw io::InputError(args.map + ": " + e.what());
-    }
+    const PlanResult result = io::plan_map(map.environment, args.map, options);
     io::write_plan_outputs(args.out, map.name, map.environment, options, result);
     const auto total = result.timings_s.find("total");
     std::cout << map.name << " theta_max " << args.theta_max_deg << " deg: coverage "

@@ -26,13 +26,9 @@ struct ValidateArgs {
 
 int run_validate(const ValidateArgs& args) {
   try {
-    if (args.trials < 4) throw io::InputError("--trials: must be >= 4 (the fixed-disturbance trials)");
-    if (args.points < 0) throw io::InputError("--points: must be >= 0");
+    const sim::ValidationOptions options =
+        validate::validation_options(args.trials, args.points, args.seed, "--trials", "--points");
     const std::vector<std::filesystem::path> runs = validate::find_runs(args.dir);
-    sim::ValidationOptions options;
-    options.random_trials = validate::random_trials_for(args.trials);
-    options.region_points = args.points;
-    options.seed = args.seed;
     std::vector<std::optional<validate::RunValidation>> results(runs.size());
     std::vector<std::string> errors(runs.size());
     std::atomic<std::size_t> next{0};

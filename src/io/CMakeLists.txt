@@ -6,6 +6,6 @@ surecover_library(surecover_io
           occupancy_grid.cpp grid_components.cpp grid_trace.cpp
           inside_simplify.cpp grid_import.cpp
           raster_image.cpp pnm_image.cpp png_image.cpp ros_map.cpp movingai_map.cpp geojson_map.cpp
-          map_writer.cpp grid_map_settings.cpp
+          map_writer.cpp grid_map_settings.cpp plan_front_end.cpp
   PUBLIC_DEPS surecover_planner nlohmann_json::nlohmann_json
   PRIVATE_DEPS yaml-cpp::yaml-cpp PNG::PNG PkgConfig::NETPBM)

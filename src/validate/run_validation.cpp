@@ -106,4 +106,15 @@ RunValidation validate_run(const fs::path& run_dir, const sim::ValidationOptions
 
 int random_trials_for(int trials) { return std::max(0, (trials - 4 + 1) / 2); }
 
+sim::ValidationOptions validation_options(int trials, int points, std::uint64_t seed, const std::string& trials_name,
+                                          const std::string& points_name) {
+  if (trials < 4) throw io::InputError(trials_name + ": must be >= 4 (the fixed-disturbance trials)");
+  if (points < 0) throw io::InputError(points_name + ": must be >= 0");
+  sim::ValidationOptions options;
+  options.random_trials = random_trials_for(trials);
+  options.region_points = points;
+  options.seed = seed;
+  return options;
+}
+
 }  // namespace surecover::validate

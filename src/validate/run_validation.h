@@ -4,6 +4,7 @@
 
 #include "sim/plan_validator.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -36,5 +37,12 @@ RunValidation validate_run(const std::filesystem::path& run_dir, const sim::Vali
 // Random trials per random policy so that a run gets at least `trials` trials in all
 // (the four fixed-disturbance trials included).
 int random_trials_for(int trials);
+
+// The simulator's options for at least `trials` trials in all and `points` sampled region
+// points, from `seed`. Throws io::InputError "TRIALS_NAME: must be >= 4 (the
+// fixed-disturbance trials)" or "POINTS_NAME: must be >= 0"; each front end names the two
+// settings its own way ("--trials", "trials").
+sim::ValidationOptions validation_options(int trials, int points, std::uint64_t seed, const std::string& trials_name,
+                                          const std::string& points_name);
 
 }  // namespace surecover::validate

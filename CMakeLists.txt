@@ -20,27 +20,34 @@ endif()
 option(SURECOVER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SURECOVER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SURECOVER_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
-
-find_package(Boost 1.74 REQUIRED)
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(yaml-cpp REQUIRED)
-if(NOT TARGET yaml-cpp::yaml-cpp)
-  add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)   # yaml-cpp 0.7 exports only `yaml-cpp`
+# Objects instrumented by a sanitizer or the fuzzer cannot be linked by a plain consumer
+# project: there, no install tests.
+if(SURECOVER_SANITIZE OR SURECOVER_FUZZ OR CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set(surecover_plain_build OFF)
+else()
+  set(surecover_plain_build ON)
 endif()
-find_package(nlohmann_json 3.10 REQUIRED)
-find_package(CLI11 2.1 REQUIRED)
-find_package(Threads REQUIRED)
-find_package(OpenSSL REQUIRED)
-find_package(PNG REQUIRED)                  # map import: PNG images of ROS maps
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(NETPBM REQUIRED IMPORTED_TARGET netpbm)  # map import: PGM images of ROS maps
-pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)  # planner: union of many regions
+option(SURECOVER_INSTALL_TESTS "Test the installed tree, a consumer project and the Debian package" ${surecover_plain_build})
 
+# What the libraries link (also what find_package(surecover) looks for), then what only the
+# command needs.
+include(cmake/SurecoverDependencies.cmake)
+find_package(CLI11 2.1 REQUIRED)
+
+# Static libraries that can go into shared objects (consumers' own shared libraries).
+if(NOT DEFINED CMAKE_POSITION_INDEPENDENT_CODE)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
+include(GNUInstallDirs)
 include(cmake/SurecoverTargets.cmake)
 
 add_subdirectory(src)
 add_subdirectory(render)
 add_subdirectory(reports)
+
+include(cmake/SurecoverInstall.cmake)
+include(cmake/SurecoverPackaging.cmake)
 
 if(SURECOVER_BUILD_TESTS)
   enable_testing()

@@ -2,11 +2,8 @@
 # backend (PNG, SVG, PDF) and an OSMesa backend (PNG raster, no display or GPU), and the
 # figure composers written once against it. Reads results through surecover_io; the
 # planner library knows nothing of it.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-ft cairo-png cairo-svg cairo-pdf)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-find_package(Freetype REQUIRED)
-find_package(PNG REQUIRED)
+# Cairo, OSMesa, FreeType and libpng are found with the other dependencies
+# (cmake/SurecoverDependencies.cmake).
 
 # The figure font, from the Debian package fonts-dejavu-core (ci/setup): the same file on
 # every machine, so figures are too.
@@ -25,5 +22,5 @@ surecover_library(surecover_render
   # OSMesa first and alone: it carries the GL entry points; a libGL before it would take
   # every GL call and do nothing with it.
   PRIVATE_DEPS PkgConfig::OSMESA PkgConfig::CAIRO Freetype::Freetype PNG::PNG)
-target_include_directories(surecover_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(surecover_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_compile_definitions(surecover_render PRIVATE SURECOVER_FONT_FILE="${SURECOVER_FONT_FILE}")

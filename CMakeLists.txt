@@ -20,13 +20,14 @@ endif()
 option(SURECOVER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SURECOVER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SURECOVER_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
-# Objects instrumented by a sanitizer or the fuzzer cannot be linked by a plain consumer
-# project: there, no install tests.
+# Objects instrumented by a sanitizer or the fuzzer cannot be loaded into a plain Python nor
+# linked by a plain consumer project: there, no Python module and no install tests.
 if(SURECOVER_SANITIZE OR SURECOVER_FUZZ OR CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   set(surecover_plain_build OFF)
 else()
   set(surecover_plain_build ON)
 endif()
+option(SURECOVER_PYTHON "Build the surecover Python module (src/python: pybind11, numpy)" ${surecover_plain_build})
 option(SURECOVER_INSTALL_TESTS "Test the installed tree, a consumer project and the Debian package" ${surecover_plain_build})
 
 # What the libraries link (also what find_package(surecover) looks for), then what only the
@@ -34,9 +35,22 @@ option(SURECOVER_INSTALL_TESTS "Test the installed tree, a consumer project and 
 include(cmake/SurecoverDependencies.cmake)
 find_package(CLI11 2.1 REQUIRED)
 
-# Static libraries that can go into shared objects (consumers' own shared libraries).
+# The module is built for Debian's python3 (python3-dev, python3-numpy): not for the first
+# python3 on PATH, which may be another installation (pyenv). -DPython_EXECUTABLE=... picks
+# another.
+if(SURECOVER_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter the module is built for")
+  endif()
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+endif()
+
+# Static libraries that can go into shared objects: the Python module (src/python) and
+# consumers' own shared libraries.
 if(NOT DEFINED CMAKE_POSITION_INDEPENDENT_CODE)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+elseif(SURECOVER_PYTHON AND NOT CMAKE_POSITION_INDEPENDENT_CODE)
+  message(FATAL_ERROR "SURECOVER_PYTHON needs CMAKE_POSITION_INDEPENDENT_CODE=ON (the module is a shared object)")
 endif()
 
 include(GNUInstallDirs)
@@ -45,6 +59,9 @@ include(cmake/SurecoverTargets.cmake)
 add_subdirectory(src)
 add_subdirectory(render)
 add_subdirectory(reports)
+if(SURECOVER_PYTHON)
+  add_subdirectory(src/python)
+endif()
 
 include(cmake/SurecoverInstall.cmake)
 include(cmake/SurecoverPackaging.cmake)

@@ -24,7 +24,7 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # NAME_VERSION_ARCH.deb
 
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME surecover)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_SECTION science)
-set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION_SUMMARY}: the command and the Python module")
+set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION} This package: the surecover command and the Python module.")
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
 # Not shared libraries, so dpkg-shlibdeps cannot see them: the font the figures are drawn
 # with (render/), and the interpreter and numpy the module was built for.
@@ -40,7 +40,7 @@ list(JOIN surecover_runtime_depends ", " CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME surecover-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 set(CPACK_COMPONENT_DEVELOPMENT_DESCRIPTION
-    "${CPACK_PACKAGE_DESCRIPTION_SUMMARY}: static libraries, headers and CMake package")
+    "${CPACK_PACKAGE_DESCRIPTION} This package: the static libraries, their headers and the CMake package.")
 list(JOIN SURECOVER_DEBIAN_DEV_DEPENDS ", " CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS)
 
 include(CPack)

@@ -34,14 +34,6 @@ double theta_degrees(double radians) {
   return d;
 }
 
-// Heading in degrees in [0, 360).
-double heading_degrees(double radians) {
-  double d = std::fmod(degrees(radians), 360.0);
-  if (d < 0) d += 360.0;
-  if (d >= 360.0) d = 0.0;  // -1e-15 + 360 rounds to 360
-  return d + 0.0;           // -0 -> 0
-}
-
 json point(const Vec2& v) { return json::array({v.x(), v.y()}); }
 
 // A closed GeoJSON ring (first position repeated at the end); empty for an empty ring.
@@ -126,6 +118,13 @@ std::string plan_json_text(const std::string& map_name, const Environment& envir
 }
 
 }  // namespace
+
+double heading_degrees(double radians) {
+  double d = std::fmod(degrees(radians), 360.0);
+  if (d < 0) d += 360.0;
+  if (d >= 360.0) d = 0.0;  // -1e-15 + 360 rounds to 360
+  return d + 0.0;           // -0 -> 0
+}
 
 json plan_to_json(const std::string& map_name, const Environment& environment,
                   const PlannerOptions& options, const PlanResult& result) {

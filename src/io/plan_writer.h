@@ -13,6 +13,9 @@ namespace surecover::io {
 
 inline constexpr const char* kPlanFormat = "surecover-plan/1";
 
+// A commanded heading (radians) in degrees in [0, 360), as plan.json's `u_deg` gives it.
+double heading_degrees(double radians);
+
 // plan.json content, keys in the documented order.
 nlohmann::ordered_json plan_to_json(const std::string& map_name, const Environment& environment,
                                     const PlannerOptions& options, const PlanResult& result);

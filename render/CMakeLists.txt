@@ -21,9 +21,11 @@ surecover_library(surecover_render
     cairo_canvas.cpp cell_fill.cpp osmesa_canvas.cpp
     figure.cpp figure_writer.cpp map_transform.cpp nice_numbers.cpp legend.cpp scale_bar.cpp
     result_set.cpp heat_map.cpp coverage_chart.cpp line_chart.cpp render_result_dir.cpp
+    saved_plan.cpp coverage_progression.cpp frame_schedule.cpp plan_frame.cpp
   PUBLIC_DEPS surecover_io
   # OSMesa first and alone: it carries the GL entry points; a libGL before it would take
   # every GL call and do nothing with it.
   PRIVATE_DEPS PkgConfig::OSMESA PkgConfig::CAIRO Freetype::Freetype PNG::PNG)
 target_include_directories(surecover_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(surecover_render PRIVATE SURECOVER_FONT_FILE="${SURECOVER_FONT_FILE}")
+

@@ -137,6 +137,30 @@ void CairoCanvas::draw_text(Point anchor, std::string_view text, double size, co
 
 void CairoCanvas::flush() { cairo_surface_flush(surface_); }
 
+RgbImage CairoCanvas::rgb_image() {
+  if (target_ != CairoTarget::kPng) throw std::logic_error("CairoCanvas::rgb_image: not a raster canvas");
+  check("drawing");
+  cairo_surface_flush(surface_);
+  RgbImage image;
+  image.width = cairo_image_surface_get_width(surface_);
+  image.height = cairo_image_surface_get_height(surface_);
+  image.rgb.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3);
+  const unsigned char* data = cairo_image_surface_get_data(surface_);
+  const int stride = cairo_image_surface_get_stride(surface_);
+  std::uint8_t* out = image.rgb.data();
+  for (int y = 0; y < image.height; ++y) {
+    // CAIRO_FORMAT_RGB24: one native-endian 32-bit word per pixel, 0x00RRGGBB.
+    const auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint32_t px = row[x];
+      *out++ = static_cast<std::uint8_t>(px >> 16);
+      *out++ = static_cast<std::uint8_t>(px >> 8);
+      *out++ = static_cast<std::uint8_t>(px);
+    }
+  }
+  return image;
+}
+
 std::string CairoCanvas::finish() {
   check("drawing");
   if (target_ == CairoTarget::kPng) {

@@ -4,6 +4,7 @@
 
 #include "render/canvas.h"
 #include "render/font.h"
+#include "render/rgb_image.h"
 
 #include <string>
 
@@ -35,6 +36,9 @@ class CairoCanvas final : public Canvas {
 
   // PNG target only: waits for drawing to complete (for timing the raster alone).
   void flush();
+  // PNG target only: the raster drawn so far, without encoding it (video frames). Throws
+  // std::logic_error for the vector targets.
+  RgbImage rgb_image();
 
  private:
   void check(const char* what) const;

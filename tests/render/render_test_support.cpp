@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -104,6 +105,49 @@ double agreement(const Image& a, const Image& b, int tolerance) {
     same += worst <= tolerance;
   }
   return static_cast<double>(same) / (static_cast<double>(a.width) * a.height);
+}
+
+std::size_t count_nearest(const Image& image, double x0, double y0, double x1, double y1,
+                          const std::vector<render::Colour>& palette, std::size_t target) {
+  std::vector<std::array<int, 3>> colours;
+  for (const render::Colour& c : palette)
+    colours.push_back({static_cast<int>(std::lround(c.r * 255)), static_cast<int>(std::lround(c.g * 255)),
+                       static_cast<int>(std::lround(c.b * 255))});
+  const int xa = std::max(0, static_cast<int>(std::ceil(x0))), xb = std::min(image.width, static_cast<int>(std::floor(x1)));
+  const int ya = std::max(0, static_cast<int>(std::ceil(y0))), yb = std::min(image.height, static_cast<int>(std::floor(y1)));
+  std::size_t count = 0;
+  for (int y = ya; y < yb; ++y)
+    for (int x = xa; x < xb; ++x) {
+      const unsigned char* p = image.at(x, y);
+      std::size_t best = 0;
+      int best_d = 1 << 30;
+      for (std::size_t i = 0; i < colours.size(); ++i) {
+        const int dr = p[0] - colours[i][0], dg = p[1] - colours[i][1], db = p[2] - colours[i][2];
+        const int d = dr * dr + dg * dg + db * db;
+        if (d < best_d) best_d = d, best = i;
+      }
+      count += best == target;
+    }
+  return count;
+}
+
+double painted_area(const Image& image, double x0, double y0, double x1, double y1, const render::Colour& base,
+                    const render::Colour& colour, double tolerance) {
+  const double b[3] = {base.r * 255, base.g * 255, base.b * 255};
+  const double d[3] = {colour.r * 255 - b[0], colour.g * 255 - b[1], colour.b * 255 - b[2]};
+  const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  const int xa = std::max(0, static_cast<int>(std::ceil(x0))), xb = std::min(image.width, static_cast<int>(std::floor(x1)));
+  const int ya = std::max(0, static_cast<int>(std::ceil(y0))), yb = std::min(image.height, static_cast<int>(std::floor(y1)));
+  double total = 0.0;
+  for (int y = ya; y < yb; ++y)
+    for (int x = xa; x < xb; ++x) {
+      const unsigned char* p = image.at(x, y);
+      const double v[3] = {p[0] - b[0], p[1] - b[1], p[2] - b[2]};
+      const double t = std::clamp((v[0] * d[0] + v[1] * d[1] + v[2] * d[2]) / dd, 0.0, 1.0);
+      const double r[3] = {v[0] - t * d[0], v[1] - t * d[1], v[2] - t * d[2]};
+      if (r[0] * r[0] + r[1] * r[1] + r[2] * r[2] <= tolerance * tolerance) total += t;
+    }
+  return total;
 }
 
 void write_synthetic_results(const fs::path& dir) {

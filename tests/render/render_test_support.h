@@ -32,6 +32,19 @@ int distance(const Image& image, int x, int y, const render::Colour& colour);
 // Fraction of pixels of two equally sized images whose channels differ by at most `tolerance`.
 double agreement(const Image& a, const Image& b, int tolerance);
 
+// Pixels inside the rectangle [x0, x1) x [y0, y1) (pixel units, clipped to the image) whose
+// nearest colour among `palette` (Euclidean in RGB) is palette[target]: how much of a
+// picture a colour covers, anti-aliased and lossy-coded edges counted by their nearest.
+std::size_t count_nearest(const Image& image, double x0, double y0, double x1, double y1,
+                          const std::vector<render::Colour>& palette, std::size_t target);
+
+// Pixel area of `colour` painted over `base` inside the rectangle: each pixel on the line
+// from base to colour (within `tolerance` of it, 0..255 units) counts by its share of
+// `colour`, so anti-aliased edges count by how much of them is covered, and pixels of
+// other colours (walls, text, their edges) not at all.
+double painted_area(const Image& image, double x0, double y0, double x1, double y1, const render::Colour& base,
+                    const render::Colour& colour, double tolerance);
+
 // The synthetic result directory: one environment "synthetic" (W = 10 x 10 m square with a
 // 2 x 2 m hole in the middle) with three runs whose CCRs are nested square annuli, plus a
 // failed run; a second environment "alpha" listed after it in the manifest (one run, theta

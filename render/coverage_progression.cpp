@@ -1,0 +1,124 @@
+// Purpose: the coverage progression of a saved plan: distinct step regions built once,
+// unions grown block by block, nominal plan lengths by ray shooting.
+#include "render/coverage_progression.h"
+
+#include "io/input_error.h"
+#include "planner/coverage/certainly_covered.h"
+#include "planner/coverage/region_union.h"
+#include "planner/cspace/configuration_space.h"
+#include "planner/cspace/ray_shooter.h"
+#include "planner/geometry/environment.h"
+#include "planner/plan/planner.h"
+
+#include <array>
+#include <atomic>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <stdexcept>
+#include <thread>
+
+namespace surecover::render {
+namespace {
+
+// A step's possible-state segments, bit for bit: equal keys have equal regions.
+using StepKey = std::array<double, 8>;
+
+StepKey key_of(const SavedStep& s) {
+  return {s.from_p.x(), s.from_p.y(), s.from_q.x(), s.from_q.y(), s.to_p.x(), s.to_p.y(), s.to_q.x(), s.to_q.y()};
+}
+
+}  // namespace
+
+std::vector<std::size_t> block_boundaries(std::size_t steps, std::size_t max_blocks) {
+  std::vector<std::size_t> out;
+  if (steps == 0 || max_blocks == 0) return out;
+  const std::size_t blocks = std::min(steps, max_blocks);
+  for (std::size_t b = 1; b <= blocks; ++b) out.push_back((b * steps + blocks - 1) / blocks);  // ceil(b n / m)
+  return out;
+}
+
+CoverageProgression::CoverageProgression(const SavedPlan& plan, int threads) : threads_(std::max(1, threads)) {
+  const std::string origin = (plan.dir / "plan.json").string();
+  std::unique_ptr<Environment> environment;
+  try {
+    environment = std::make_unique<Environment>(Environment::from_polygon(plan.environment));
+  } catch (const GeometryError& e) {
+    throw io::InputError(origin + ": field 'environment_wkt': " + e.what());
+  }
+  free_area_ = environment->area();
+
+  // Distinct steps in order of first occurrence: the planner's CCR is the union of the
+  // regions of its distinct crossed edges, in that order.
+  std::map<StepKey, std::size_t> seen;
+  std::vector<const SavedStep*> distinct;
+  region_of_step_.reserve(plan.steps.size());
+  first_occurrence_.reserve(plan.steps.size());
+  for (const SavedStep& s : plan.steps) {
+    const auto [it, inserted] = seen.emplace(key_of(s), distinct.size());
+    region_of_step_.push_back(it->second);
+    first_occurrence_.push_back(inserted);
+    if (inserted) distinct.push_back(&s);
+  }
+
+  // Theorem-1 polygons with the planner's radius (planner.h: kRegionMarginPerSize).
+  const double region_rho = plan.robot_radius - kRegionMarginPerSize * environment->scale();
+  regions_.resize(distinct.size());
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t i = next++; i < distinct.size(); i = next++) {
+      const SavedStep& s = *distinct[i];
+      regions_[i] = certainly_covered(s.from_p, s.from_q, s.to_p, s.to_q, region_rho, plan.points_per_circle);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads_; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+
+  // The nominal execution: from the start, drive along each commanded heading to dC.
+  plan_lengths_.assign(plan.steps.size() + 1, 0.0);
+  try {
+    const ConfigurationSpace cspace = ConfigurationSpace::build(*environment, plan.robot_radius);
+    const RayShooter rays(cspace);
+    Vec2 x = plan.start;
+    bool stuck = false;  // a ray that hits nothing ends the nominal path (as in the planner)
+    for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+      double driven = 0.0;
+      if (!stuck) {
+        const auto hit = rays.shoot(x, plan.steps[k].u_deg * std::numbers::pi / 180.0);
+        if (hit) {
+          driven = hit->distance;
+          x = hit->point;
+        } else {
+          stuck = true;
+        }
+      }
+      plan_lengths_[k + 1] = plan_lengths_[k] + driven;
+    }
+  } catch (const GeometryError& e) {
+    throw io::InputError(origin + ": the robot of radius " + std::to_string(plan.robot_radius) +
+                         " fits nowhere in W: " + e.what());
+  }
+}
+
+CoverageProgression::~CoverageProgression() = default;
+
+const CoverageSnapshot& CoverageProgression::advance_to(std::size_t steps) {
+  if (steps < current_.steps || steps > region_of_step_.size())
+    throw std::invalid_argument("CoverageProgression::advance_to: step " + std::to_string(steps) + " is not in [" +
+                                std::to_string(current_.steps) + ", " + std::to_string(region_of_step_.size()) + "]");
+  std::vector<MultiPolygon> fresh;
+  for (std::size_t k = current_.steps; k < steps; ++k)
+    if (first_occurrence_[k]) fresh.push_back(regions_[region_of_step_[k]]);
+  current_.added = fresh.empty() ? MultiPolygon{} : union_all(fresh, threads_);
+  if (!current_.added.empty()) {
+    current_.covered = current_.covered.empty() ? current_.added : union_all({current_.covered, current_.added}, 1);
+    current_.area = area(current_.covered);
+  }
+  current_.steps = steps;
+  current_.plan_length = plan_lengths_[steps];
+  return current_;
+}
+
+}  // namespace surecover::render

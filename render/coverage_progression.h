@@ -1,0 +1,70 @@
+// Purpose: how the certainly covered region of a saved plan grows, step by step: the exact
+// union of the Theorem-1 regions of the steps executed so far, its area, and the nominal
+// plan length so far. The one computation behind the animation and the report's viewer;
+// after every step its region equals the run's ccr.wkt.
+#pragma once
+
+#include "planner/geometry/polygon.h"
+#include "render/saved_plan.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace surecover::render {
+
+// The coverage after the first `steps` steps of a plan.
+struct CoverageSnapshot {
+  std::size_t steps = 0;     // steps executed, 0 .. plan steps
+  double area = 0.0;         // m^2 of `covered`
+  double plan_length = 0.0;  // metres the nominal execution drove in those steps
+  MultiPolygon covered;      // union of the regions of those steps (as the planner builds the CCR)
+  // Union of the regions of the steps since the previous snapshot (the last advance_to):
+  // covered = previous covered + added. May overlap the previous coverage.
+  MultiPolygon added;
+};
+
+// Steps k_1 < ... < k_m = `steps`, about evenly spaced, at most `max_blocks` of them (each
+// block at least one step); none for a plan without steps.
+std::vector<std::size_t> block_boundaries(std::size_t steps, std::size_t max_blocks);
+
+class CoverageProgression {
+ public:
+  // Prepares the regions of the plan's distinct steps (Theorem 1, `certainly_covered` with
+  // radius rho minus the planner's margin and the plan's points_per_circle; on `threads`
+  // threads, the result does not depend on it) and the nominal plan length after every
+  // step (rays shot on the configuration space of W, as the planner measures it). Starts
+  // at step 0 (nothing covered). Throws io::InputError naming plan.json when W is invalid.
+  CoverageProgression(const SavedPlan& plan, int threads = 1);
+  ~CoverageProgression();
+  CoverageProgression(const CoverageProgression&) = delete;
+  CoverageProgression& operator=(const CoverageProgression&) = delete;
+
+  std::size_t steps() const { return region_of_step_.size(); }
+  // Distinct step regions (steps repeating an earlier step add nothing new).
+  std::size_t distinct_regions() const { return regions_.size(); }
+  // plan_lengths()[k]: metres after k steps, k = 0 .. steps().
+  const std::vector<double>& plan_lengths() const { return plan_lengths_; }
+  double free_area() const { return free_area_; }
+
+  // The Theorem-1 region of step k (0-based), as built for the union.
+  const MultiPolygon& step_region(std::size_t k) const { return regions_.at(region_of_step_.at(k)); }
+  // Whether step k is the first with its possible-state segments (later ones add nothing).
+  bool first_occurrence(std::size_t k) const { return first_occurrence_.at(k); }
+
+  // Executes steps up to `steps` (>= current().steps, <= steps(); throws
+  // std::invalid_argument otherwise) and returns the new snapshot: one Clipper union of
+  // the regions first crossed since the last call, and one with the coverage so far.
+  const CoverageSnapshot& advance_to(std::size_t steps);
+  const CoverageSnapshot& current() const { return current_; }
+
+ private:
+  std::vector<MultiPolygon> regions_;  // distinct step regions, in order of first occurrence
+  std::vector<std::size_t> region_of_step_;  // per step: its index into regions_
+  std::vector<bool> first_occurrence_;       // per step: the first with that region
+  std::vector<double> plan_lengths_;
+  double free_area_ = 0.0;
+  int threads_ = 1;
+  CoverageSnapshot current_;
+};
+
+}  // namespace surecover::render

@@ -29,3 +29,14 @@ surecover_library(surecover_render
 target_include_directories(surecover_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(surecover_render PRIVATE SURECOVER_FONT_FILE="${SURECOVER_FONT_FILE}")
 
+# surecover_animation: a saved run played back as a video (`surecover animate`, the batch's
+# output.animations): frames from surecover_render's Cairo canvas, MP4 through FFmpeg's
+# libraries (H.264 by libx264), GIF through giflib. Its own library so that only the
+# command and its tests link FFmpeg.
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
+find_package(GIF 5 REQUIRED)
+surecover_library(surecover_animation
+  SOURCES mp4_encoder.cpp gif_encoder.cpp animate_run.cpp
+  PUBLIC_DEPS surecover_render
+  PRIVATE_DEPS PkgConfig::FFMPEG GIF::GIF)
+target_include_directories(surecover_animation PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,6 @@
 // Purpose: the surecover command line: one subcommand per job.
 #include "cli/exit_codes.h"
+#include "cli/animate_command.h"
 #include "cli/batch_command.h"
 #include "cli/import_command.h"
 #include "cli/plan_command.h"
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   surecover::cli::add_batch_command(app, exit_code);
   surecover::cli::add_merge_command(app, exit_code);
   surecover::cli::add_render_command(app, exit_code);
+  surecover::cli::add_animate_command(app, exit_code);
   surecover::cli::add_validate_command(app, exit_code);
   surecover::cli::add_report_command(app, exit_code);
   surecover::cli::add_diff_command(app, exit_code);

@@ -10,3 +10,14 @@ surecover_test(render_test
 target_compile_definitions(render_test PRIVATE
   SURECOVER_RENDER_TEST_RESULTS="${CMAKE_CURRENT_BINARY_DIR}/smoke-results")
 add_dependencies(render_test surecover)
+
+# The animation (surecover_animation: FFmpeg, giflib): its encoders, the frames of a run
+# decoded back with libavformat / giflib, and `surecover animate` as a subprocess.
+pkg_check_modules(TEST_FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
+find_package(GIF 5 REQUIRED)
+surecover_test(animation_test
+  SOURCES render_test_support.cpp video_decoding.cpp mp4_encoder_test.cpp gif_encoder_test.cpp animate_run_test.cpp
+  DEPS surecover_animation PNG::PNG PkgConfig::TEST_FFMPEG GIF::GIF)
+target_compile_definitions(animation_test PRIVATE
+  SURECOVER_RENDER_TEST_RESULTS="${CMAKE_CURRENT_BINARY_DIR}/smoke-results")
+add_dependencies(animation_test surecover)

@@ -145,7 +145,9 @@ double painted_area(const Image& image, double x0, double y0, double x1, double 
       const double v[3] = {p[0] - b[0], p[1] - b[1], p[2] - b[2]};
       const double t = std::clamp((v[0] * d[0] + v[1] * d[1] + v[2] * d[2]) / dd, 0.0, 1.0);
       const double r[3] = {v[0] - t * d[0], v[1] - t * d[1], v[2] - t * d[2]};
-      if (r[0] * r[0] + r[1] * r[1] + r[2] * r[2] <= tolerance * tolerance) total += t;
+      // Shares below 0.1 or above 0.9 are the codec's noise on flat colours: a ramp between
+      // them keeps the mean share of edge pixels.
+      if (r[0] * r[0] + r[1] * r[1] + r[2] * r[2] <= tolerance * tolerance) total += std::clamp((t - 0.1) / 0.8, 0.0, 1.0);
     }
   return total;
 }

@@ -40,7 +40,8 @@ std::size_t count_nearest(const Image& image, double x0, double y0, double x1, d
 
 // Pixel area of `colour` painted over `base` inside the rectangle: each pixel on the line
 // from base to colour (within `tolerance` of it, 0..255 units) counts by its share of
-// `colour`, so anti-aliased edges count by how much of them is covered, and pixels of
+// `colour` (a share under 0.1 counts as none, over 0.9 as all: codec noise on flat
+// colours), so anti-aliased edges count by how much of them is covered, and pixels of
 // other colours (walls, text, their edges) not at all.
 double painted_area(const Image& image, double x0, double y0, double x1, double y1, const render::Colour& base,
                     const render::Colour& colour, double tolerance);

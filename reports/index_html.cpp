@@ -84,6 +84,38 @@ std::string pivot_table(const SummaryTable& summary, const std::string& id, cons
   return out + "</tbody>\n</table>\n";
 }
 
+// Links to each run's step viewer (and animation), environment x theta_max; empty when no
+// run has a viewer.
+std::string viewer_table(const ResultInput& result) {
+  const SummaryTable& summary = result.summary;
+  const auto thetas = thetas_of(summary);
+  std::error_code ec;
+  std::string rows;
+  std::size_t viewers = 0;
+  for (const std::string& env : environments_of(summary)) {
+    rows += "<tr><td class=\"text\">" + escape_html(env) + "</td>";
+    for (const auto& t : thetas) {
+      const std::string folder = "runs/" + env + "/" + batch::theta_folder(t.first);
+      std::string cell;
+      if (fs::exists(result.dir / folder / "viewer.html", ec)) {
+        cell = "<a href=\"" + escape_html(relative_href(folder + "/viewer.html")) + "\">viewer</a>";
+        ++viewers;
+      }
+      for (const char* ext : {"mp4", "gif"})
+        if (fs::exists(result.dir / folder / ("animation." + std::string(ext)), ec))
+          cell += " <a href=\"" + escape_html(relative_href(folder + "/animation." + ext)) + "\">" + ext + "</a>";
+      rows += "<td class=\"text\">" + cell + "</td>";
+    }
+    rows += "</tr>\n";
+  }
+  if (viewers == 0) return "";
+  std::string out = "<table id=\"viewers\">\n<caption>Step viewers: each plan step by step (coverage so far, the "
+                    "step's sweep and error cone, coverage against plan length)</caption>\n<thead><tr>"
+                    "<th class=\"text\">environment</th>";
+  for (const auto& t : thetas) out += "<th>\u03B8max " + escape_html(t.second) + "\u00B0</th>";
+  return out + "</tr></thead>\n<tbody>\n" + rows + "</tbody>\n</table>\n";
+}
+
 std::string metadata(const ResultInput& result) {
   std::string out = "<h2 id=\"metadata\">Run</h2>\n<dl class=\"meta\">\n";
   meta_row(out, "result directory", result.dir.string());
@@ -128,10 +160,17 @@ std::string run_links(const ResultInput& result, const SummaryRow& row) {
   const std::string folder = "runs/" + row.environment + "/" + batch::theta_folder(row.theta_max_deg);
   std::error_code ec;
   std::string out;
+  if (fs::exists(result.dir / folder / "viewer.html", ec))
+    out += "<a class=\"viewer\" href=\"" + escape_html(relative_href(folder + "/viewer.html")) + "\">viewer</a>";
   for (const char* file : {"plan.json", "ccr.wkt", "ccr.geojson", "envelope.wkt", "job.json"}) {
     if (!fs::exists(result.dir / folder / file, ec)) continue;
     out += std::string(out.empty() ? "" : " ") + "<a href=\"" + escape_html(relative_href(folder + "/" + file)) + "\">" +
            file + "</a>";
+  }
+  for (const char* ext : {"mp4", "gif"}) {
+    const std::string clip = folder + "/animation." + ext;
+    if (fs::exists(result.dir / clip, ec))
+      out += " <a href=\"" + escape_html(relative_href(clip)) + "\">animation (" + ext + ")</a>";
   }
   for (const char* ext : {"png", "svg", "pdf"}) {
     const std::string fig = "figures/run_" + row.environment + "_" + batch::theta_folder(row.theta_max_deg) + "." + ext;
@@ -166,6 +205,7 @@ std::string index_html(const ResultInput& result) {
                      [](const SummaryRow& r) { return r.envelope_ratio ? fixed(*r.envelope_ratio, 4) : std::string(); });
   out += pivot_table(summary, "plan-length", "Plan length (m, nominal path)",
                      [](const SummaryRow& r) { return r.plan_length ? fixed(*r.plan_length, 1) : std::string(); });
+  out += viewer_table(result);
 
   out += "<h2 id=\"chart\">Coverage ratio against \u03B8max (Fig. 10)</h2>\n";
   const Inlined chart = figure(result.dir, "coverage_ratio", "coverage ratio against theta_max per environment");

@@ -78,7 +78,7 @@ int run_batch_command(const BatchArgs& args) {
     const bool drawn = options.shard || args.no_figures ||
                        figures("surecover batch", options.out, config.figures, args.quiet);
     // The report and OMPL log describe the whole config: not for a shard either.
-    const bool reported = options.shard || args.no_report || write_reports("surecover batch", options.out, args.quiet);
+    const bool reported = options.shard || args.no_report || write_reports("surecover batch", options.out, args.quiet, options.jobs);
     return outcome.failed > 0 || outcome.violated > 0 || !drawn || !reported ? kExitFailure : kExitOk;
   } catch (const io::InputError& e) {
     std::cerr << "surecover batch: error: " << io::one_line(e.what()) << "\n";
@@ -124,7 +124,7 @@ void add_merge_command(CLI::App& app, int& exit_code) {
         std::cerr << "surecover merge: warning: " << o.missing << " of " << o.jobs
                   << " jobs are in none of the shards (a shard not given, not run or not finished)\n";
       const bool drawn = *no_figures || figures("surecover merge", *out, batch::figure_settings_of(*out), false);
-      const bool reported = *no_report || write_reports("surecover merge", *out, false);
+      const bool reported = *no_report || write_reports("surecover merge", *out, false, 0);
       exit_code = o.failed > 0 || o.missing > 0 || !drawn || !reported ? kExitFailure : kExitOk;
     } catch (const io::InputError& e) {
       std::cerr << "surecover merge: error: " << io::one_line(e.what()) << "\n";

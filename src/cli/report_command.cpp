@@ -9,11 +9,13 @@
 #include "reports/index_html.h"
 #include "reports/ompl_log.h"
 #include "reports/run_diff.h"
+#include "reports/viewer_html.h"
 
 #include <chrono>
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 namespace surecover::cli {
 namespace {
@@ -52,15 +54,20 @@ int run_diff_command(const DiffArgs& args) {
 
 }  // namespace
 
-bool write_reports(const char* what, const fs::path& dir, bool quiet) {
+bool write_reports(const char* what, const fs::path& dir, bool quiet, int threads) {
   try {
     const auto t0 = std::chrono::steady_clock::now();
     reports::write_ompl_log(dir);
+    // The viewers first: the index links those that exist.
+    const reports::ViewerSummary v = reports::write_run_viewers(
+        reports::read_result_input(dir),
+        threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
     const reports::ReportSummary s = reports::write_index_html(dir);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!quiet)
-      std::cout << what << ": report (" << s.figures << " figures inlined, " << (s.bytes + 1023) / 1024 << " KB) and "
-                << "OMPL log in " << seconds << " s -> " << s.file.string() << "\n";
+      std::cout << what << ": report (" << s.figures << " figures inlined, " << (s.bytes + 1023) / 1024 << " KB), "
+                << v.files.size() << " step viewers (" << (v.bytes + 1023) / 1024 << " KB) and OMPL log in " << seconds
+                << " s -> " << s.file.string() << "\n";
     return true;
   } catch (const std::exception& e) {  // io::InputError, or a figure that cannot be drawn
     std::cerr << what << ": error: report: " << io::one_line(e.what()) << "\n";
@@ -71,14 +78,32 @@ bool write_reports(const char* what, const fs::path& dir, bool quiet) {
 void add_report_command(CLI::App& app, int& exit_code) {
   auto dir = std::make_shared<std::string>();
   auto quiet = std::make_shared<bool>(false);
-  CLI::App* cmd = app.add_subcommand("report", "Write RESULT_DIR/index.html (one self-contained page) and RESULT_DIR/ompl.log");
-  cmd->add_option("dir", *dir, "Result directory of surecover batch or merge")->required();
+  CLI::App* cmd = app.add_subcommand("report", "Write RESULT_DIR/index.html (one self-contained page), a step viewer per run "
+                                               "(runs/<env>/theta_<v>/viewer.html) and RESULT_DIR/ompl.log");
+  cmd->add_option("dir", *dir, "Result directory of surecover batch or merge (or the folder of one surecover plan: its "
+                              "step viewer only)")->required();
   cmd->add_flag("--quiet", *quiet, "No output but errors");
   cmd->callback([dir, quiet, &exit_code] {
     std::error_code ec;
     if (!fs::is_directory(*dir, ec)) {
       std::cerr << "surecover report: error: " << *dir << ": not a directory\n";
       exit_code = kExitBadInput;
+      return;
+    }
+    // The folder of one `surecover plan`: only its step viewer.
+    if (fs::exists(fs::path(*dir) / "plan.json", ec) && !fs::exists(fs::path(*dir) / "summary.csv", ec)) {
+      try {
+        const auto t0 = std::chrono::steady_clock::now();
+        const fs::path page = reports::write_run_viewer(*dir, "");
+        if (!*quiet)
+          std::cout << "surecover report: step viewer (" << (fs::file_size(page, ec) + 1023) / 1024 << " KB) in "
+                    << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s -> "
+                    << page.string() << "\n";
+        exit_code = kExitOk;
+      } catch (const io::InputError& e) {
+        std::cerr << "surecover report: error: " << io::one_line(e.what()) << "\n";
+        exit_code = kExitBadInput;
+      }
       return;
     }
     // An unreadable result directory is bad input; the page is written only when it reads.
@@ -89,7 +114,7 @@ void add_report_command(CLI::App& app, int& exit_code) {
       exit_code = kExitBadInput;
       return;
     }
-    exit_code = write_reports("surecover report", *dir, *quiet) ? kExitOk : kExitBadInput;
+    exit_code = write_reports("surecover report", *dir, *quiet, 0) ? kExitOk : kExitBadInput;
   });
 }
 

@@ -16,51 +16,22 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Image {
-  int width = 0, height = 0;
-  std::vector<unsigned char> rgba;
-};
-
-Image read_png(const fs::path& file) {
-  Image img;
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&image, file.c_str())) return img;
-  image.format = PNG_FORMAT_RGBA;
-  img.rgba.resize(PNG_IMAGE_SIZE(image));
-  if (!png_image_finish_read(&image, nullptr, img.rgba.data(), 0, nullptr)) return {};
-  img.width = static_cast<int>(image.width);
-  img.height = static_cast<int>(image.height);
-  return img;
-}
-
-// chromium --headless with the flags of every test here and `args`; its stderr in `log`.
-int chromium(const TempDir& scratch, const std::string& args, const fs::path& log) {
-  const std::string command = "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-background-networking "
-                              "--no-first-run --user-data-dir='" + (scratch / "profile").string() +
-                              "' --enable-logging=stderr --v=0 " + args + " 2> '" + log.string() + "'";
-  return std::system(command.c_str());
-}
-
 TEST(Browser, HeadlessChromiumRendersThePageWithoutConsoleErrors) {
   ASSERT_EQ(std::system("command -v chromium > /dev/null"), 0) << "chromium is not installed: run ci/setup";
   const fs::path page = smoke_results() / "index.html";
   const TempDir scratch;
   const fs::path shot = scratch / "shot.png";
   const fs::path log = scratch / "chromium.log";
-  ASSERT_EQ(chromium(scratch, "--hide-scrollbars --window-size=1280,2400 --screenshot='" + shot.string() + "' 'file://" +
+  ASSERT_EQ(run_chromium(scratch, "--hide-scrollbars --window-size=1280,2400 --screenshot='" + shot.string() + "' 'file://" +
                                   page.string() + "' > /dev/null", log), 0)
       << slurp(log);
   // Chromium logs every console message of the page (console.log, errors, uncaught
   // exceptions) as "...:CONSOLE(...)": the page must log none.
   const std::string messages = slurp(log);
-  for (std::size_t at = messages.find("CONSOLE"); at != std::string::npos; at = messages.find("CONSOLE", at + 1)) {
-    const std::size_t begin = messages.rfind('\n', at), end = messages.find('\n', at);
-    ADD_FAILURE() << "console message: " << messages.substr(begin + 1, end - begin - 1);
-  }
+  for (const std::string& m : console_messages(messages)) ADD_FAILURE() << "console message: " << m;
   EXPECT_EQ(messages.find("Uncaught"), std::string::npos);
 
-  const Image img = read_png(shot);
+  const Image img = read_png_rgba(shot);
   ASSERT_EQ(img.width, 1280);
   ASSERT_EQ(img.height, 2400);
   // Not blank: a good share of non-white pixels (text, tables, figures), and colours of
@@ -89,7 +60,7 @@ TEST(Browser, ClickingAHeadingSortsTheRunTable) {
   std::ofstream(page) << html;
   const fs::path dom = scratch / "dom.html";
   const fs::path log = scratch / "chromium.log";
-  ASSERT_EQ(chromium(scratch, "--dump-dom 'file://" + page.string() + "' > '" + dom.string() + "'", log), 0) << slurp(log);
+  ASSERT_EQ(run_chromium(scratch, "--dump-dom 'file://" + page.string() + "' > '" + dom.string() + "'", log), 0) << slurp(log);
   const auto before = html_table(html, "runs");
   const auto after = html_table(slurp(dom), "runs");
   ASSERT_EQ(after.size(), before.size());

@@ -6,8 +6,10 @@
 #include <unistd.h>
 
 #include <libxml/HTMLparser.h>
+#include <png.h>
 #include <libxml/xpath.h>
 
+#include <cstdlib>
 #include <stdexcept>
 
 namespace surecover::testing {
@@ -45,6 +47,36 @@ const fs::path& smoke_results() {
     return out;
   }();
   return dir;
+}
+
+Image read_png_rgba(const fs::path& file) {
+  Image img;
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, file.c_str())) return img;
+  image.format = PNG_FORMAT_RGBA;
+  img.rgba.resize(PNG_IMAGE_SIZE(image));
+  if (!png_image_finish_read(&image, nullptr, img.rgba.data(), 0, nullptr)) return {};
+  img.width = static_cast<int>(image.width);
+  img.height = static_cast<int>(image.height);
+  return img;
+}
+
+int run_chromium(const TempDir& scratch, const std::string& args, const fs::path& log) {
+  const std::string command = "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-background-networking "
+                              "--no-first-run --user-data-dir='" + (scratch / "profile").string() +
+                              "' --enable-logging=stderr --v=0 " + args + " 2> '" + log.string() + "'";
+  return std::system(command.c_str());
+}
+
+std::vector<std::string> console_messages(const std::string& log) {
+  std::vector<std::string> messages;
+  for (std::size_t at = log.find("CONSOLE"); at != std::string::npos; at = log.find("CONSOLE", at + 1)) {
+    const std::size_t begin = log.rfind('\n', at), end = log.find('\n', at);
+    messages.push_back(log.substr(begin == std::string::npos ? 0 : begin + 1,
+                                  end == std::string::npos ? std::string::npos : end - begin - 1));
+  }
+  return messages;
 }
 
 void copy_tree(const fs::path& from, const fs::path& to) {

@@ -24,4 +24,19 @@ std::vector<std::vector<std::string>> html_table(const std::string& html, const 
 // Number of nodes an XPath expression selects in the page.
 int html_count(const std::string& html, const std::string& xpath);
 
+// A PNG (a browser's screenshot) as 8-bit RGBA; width 0 when it cannot be read.
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgba;
+};
+Image read_png_rgba(const std::filesystem::path& file);
+
+// `chromium --headless` with the flags every browser test passes (--no-sandbox
+// --disable-gpu --disable-background-networking --no-first-run, a profile in `scratch`,
+// console messages logged to stderr) and `args`; its stderr goes to `log`. The exit status.
+int run_chromium(const TempDir& scratch, const std::string& args, const std::filesystem::path& log);
+
+// The page's console messages (Chromium logs each as "...:CONSOLE(...)") in a log.
+std::vector<std::string> console_messages(const std::string& log);
+
 }  // namespace surecover::testing

@@ -183,6 +183,42 @@ class Reader {
     return f;
   }
 
+  // `false`, `true`, or { format, fps, duration, width } (which turns them on).
+  AnimationSettings animations(const YAML::Node& n, const std::string& key) const {
+    AnimationSettings a;
+    if (n.IsScalar()) {
+      a.enabled = boolean(n, key);
+      return a;
+    }
+    if (!n.IsMap()) fail(n, key, "expected false, true or a mapping like { format: mp4, fps: 25, duration: 30, width: 1280 }");
+    only_keys(n, {"format", "fps", "duration", "width"}, key);
+    a.enabled = true;
+    if (const YAML::Node f = n["format"]; given(f)) {
+      a.format = string(f, key + ".format");
+      if (a.format != "mp4" && a.format != "gif") fail(f, key + ".format", "expected mp4 or gif, got '" + a.format + "'");
+    }
+    // The ranges of render::resolved_options (render/animate_run.h).
+    if (const YAML::Node f = n["fps"]; given(f)) {
+      const double fps = number(f, key + ".fps");
+      const int max = a.format == "gif" ? 50 : 60;
+      if (fps != std::floor(fps) || fps < 1 || fps > max)
+        fail(f, key + ".fps", "must be a whole number of frames per second, 1 .. " + std::to_string(max) +
+                                  (a.format == "gif" ? " for GIF" : ""));
+      a.fps = static_cast<int>(fps);
+    }
+    if (const YAML::Node d = n["duration"]; given(d)) {
+      a.duration_s = positive(d, key + ".duration");
+      if (a.duration_s > 3600) fail(d, key + ".duration", "must be at most 3600 seconds");
+    }
+    if (const YAML::Node w = n["width"]; given(w)) {
+      const double width = number(w, key + ".width");
+      if (width != std::floor(width) || width < 200 || width > 3840 || static_cast<long>(width) % 2 != 0)
+        fail(w, key + ".width", "must be an even whole number of pixels, 200 .. 3840");
+      a.width_px = static_cast<int>(width);
+    }
+    return a;
+  }
+
   bool boolean(const YAML::Node& n, const std::string& key) const {
     bool v = false;
     if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) fail(n, key, "expected true or false");
@@ -284,13 +320,14 @@ BatchConfig parse_batch_config(const std::string& text, const std::filesystem::p
   }
   if (const YAML::Node out = root["output"]; Reader::given(out)) {
     if (!out.IsMap()) r.fail(out, "output", "expected a mapping like { dir: ../out/paper }");
-    r.only_keys(out, {"dir", "figures"}, "output");
+    r.only_keys(out, {"dir", "figures", "animations"}, "output");
     if (Reader::given(out["dir"])) {
       const std::string dir = r.string(out["dir"], "output.dir");
       if (dir.empty()) r.fail(out["dir"], "output.dir", "must not be empty");
       config.output_dir = resolve(dir);
     }
     if (const YAML::Node f = out["figures"]; Reader::given(f)) config.figures = r.figures(f, "output.figures");
+    if (const YAML::Node a = out["animations"]; Reader::given(a)) config.animations = r.animations(a, "output.animations");
   }
   return config;
 }

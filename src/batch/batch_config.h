@@ -37,6 +37,18 @@ struct FigureSettings {
   bool path = false;                                // the overlay run's nominal path
 };
 
+// The clips the batch writes after its figures (output.animations; off by default): one
+// per successful run, runs/<env>/theta_<v>/animation.<format>, as `surecover animate`
+// writes them (render/README.md). Checked here with the same ranges as the command's
+// options; the command turns them into animation options.
+struct AnimationSettings {
+  bool enabled = false;
+  std::string format = "mp4";  // mp4 or gif
+  int fps = 0;                 // 1 .. 60 (GIF: 1 .. 50); 0: 25 for MP4, 10 for GIF
+  double duration_s = 0.0;     // (0, 3600] seconds; 0: 0.25 s a step, 10 .. 60 s
+  int width_px = 0;            // even, 200 .. 3840; 0: 1280 for MP4, 720 for GIF
+};
+
 struct BatchConfig {
   std::string name;
   std::filesystem::path file;        // the config file as given
@@ -44,6 +56,7 @@ struct BatchConfig {
   std::vector<EnvironmentSpec> environments;
   std::optional<std::filesystem::path> output_dir;  // resolved against the config's folder
   FigureSettings figures;
+  AnimationSettings animations;
 };
 
 // Reads and checks a config. Paths inside are relative to the config file's folder.

@@ -165,7 +165,8 @@ fs::path temporary_dir(const fs::path& final_dir) {
 }
 
 // Removes run folders that a killed batch left half-written, and the temporaries of the
-// top-level files (".summary.csv.tmp.PID.N" from io::write_file_atomically).
+// top-level files (".summary.csv.tmp.PID.N" from io::write_file_atomically), of the
+// figures and of the files written into run folders after planning (viewer, animation).
 void remove_stale_temporaries(const fs::path& out) {
   std::error_code ec;
   // io::write_file_atomically's temporaries (".NAME.tmp.PID.N") of the tables, manifest,
@@ -186,6 +187,8 @@ void remove_stale_temporaries(const fs::path& out) {
     for (const auto& entry : fs::directory_iterator(env.path(), ec)) {
       const std::string name = entry.path().filename().string();
       if (name.rfind(".theta_", 0) == 0 && name.find(".tmp-") != std::string::npos) fs::remove_all(entry.path(), ec);
+      // ... and in finished run folders, those of the step viewer and the animation.
+      else if (name.rfind("theta_", 0) == 0 && entry.is_directory(ec)) remove_file_temporaries(entry.path());
     }
   }
 }
@@ -299,6 +302,10 @@ json environment_json(const EnvironmentSpec& spec, const LoadedMap& map) {
 json figures_json(const FigureSettings& f) {
   return {{"enabled", f.enabled}, {"formats", f.formats}, {"backend", f.backend}, {"width", f.width_px},
           {"dpi", f.dpi},         {"runs", f.run_figures}, {"envelope", f.envelope}, {"path", f.path}};
+}
+
+json animations_json(const AnimationSettings& a) {
+  return {{"enabled", a.enabled}, {"format", a.format}, {"fps", a.fps}, {"duration", a.duration_s}, {"width", a.width_px}};
 }
 
 void write_tables(const fs::path& out, const std::vector<JobRecord>& records) {
@@ -451,6 +458,7 @@ BatchOutcome run_batch(const BatchConfig& config, const BatchOptions& options) {
       {"threads", jobs_threads},
       {"peak_rss_mb", peak_rss_mb()},
       {"figures", figures_json(config.figures)},
+      {"animations", animations_json(config.animations)},
   };
   io::write_file_atomically(options.out / "manifest.json", json_text(manifest));
   return outcome;
@@ -576,6 +584,25 @@ FigureSettings figure_settings_of(const fs::path& dir) {
     throw io::InputError((dir / "manifest.json").string() + ": figures: " + e.what());
   }
   return f;
+}
+
+AnimationSettings animation_settings_of(const fs::path& dir) {
+  AnimationSettings a;
+  try {
+    const json manifest = json::parse(io::read_file(dir / "manifest.json"));
+    if (!manifest.contains("animations")) return a;
+    const json& j = manifest.at("animations");
+    a.enabled = j.at("enabled").get<bool>();
+    a.format = j.at("format").get<std::string>();
+    a.fps = j.at("fps").get<int>();
+    a.duration_s = j.at("duration").get<double>();
+    a.width_px = j.at("width").get<int>();
+  } catch (const io::InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw io::InputError((dir / "manifest.json").string() + ": animations: " + e.what());
+  }
+  return a;
 }
 
 }  // namespace surecover::batch

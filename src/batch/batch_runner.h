@@ -55,4 +55,7 @@ BatchOutcome merge_results(const std::vector<std::filesystem::path>& shards,
 // io::InputError naming the manifest when it is unreadable or malformed.
 FigureSettings figure_settings_of(const std::filesystem::path& dir);
 
+// The same for the animation settings (output.animations): off when none are recorded.
+AnimationSettings animation_settings_of(const std::filesystem::path& dir);
+
 }  // namespace surecover::batch

@@ -2,6 +2,7 @@
 #include "cli/batch_command.h"
 
 #include "batch/batch_runner.h"
+#include "cli/batch_animations.h"
 #include "cli/batch_figures.h"
 #include "cli/exit_codes.h"
 #include "cli/report_command.h"
@@ -23,6 +24,7 @@ struct BatchArgs {
   bool quiet = false;
   bool validate = false;
   bool no_figures = false;
+  bool no_animations = false;
   bool no_report = false;
   int validate_trials = 200;
   int validate_points = 1000;
@@ -45,6 +47,32 @@ bool figures(const char* what, const std::filesystem::path& dir, const batch::Fi
     return true;
   } catch (const std::exception& e) {  // io::InputError, or options that give no figure
     std::cerr << what << ": error: figures: " << io::one_line(e.what()) << "\n";
+    return false;
+  }
+}
+
+// The clips of output.animations, when it asks for them. false, with one error line on
+// stderr, when one cannot be written; the results stay as they are.
+bool animations(const char* what, const std::filesystem::path& dir, const batch::AnimationSettings& settings, bool quiet,
+                int threads) {
+  if (!settings.enabled) return true;
+  try {
+    const BatchAnimations a = write_batch_animations(dir, settings, threads);
+    std::size_t bytes = 0, frames = 0;
+    for (const render::AnimationReport& r : a.clips) bytes += r.bytes, frames += r.frames;
+    if (!quiet)
+      std::cout << what << ": " << a.clips.size() << " animations (" << settings.format << ", "
+                << (a.clips.empty() ? std::string("-") : a.clips.front().codec) << ", " << frames << " frames, "
+                << (bytes + 1023) / 1024 << " KB) in " << a.seconds << " s -> runs/<env>/theta_<v>/animation."
+                << settings.format << "\n";
+    for (const render::AnimationReport& r : a.clips)
+      if (settings.format == "mp4" && r.codec.rfind("H.264", 0) != 0) {
+        std::cerr << what << ": warning: no H.264 encoder (libx264) in this libavcodec: wrote " << r.codec << "\n";
+        break;
+      }
+    return true;
+  } catch (const std::exception& e) {  // io::InputError, or a library that fails
+    std::cerr << what << ": error: animations: " << io::one_line(e.what()) << "\n";
     return false;
   }
 }
@@ -77,9 +105,13 @@ int run_batch_command(const BatchArgs& args) {
     // A shard holds part of the jobs: its figures would mislead; `merge` draws them.
     const bool drawn = options.shard || args.no_figures ||
                        figures("surecover batch", options.out, config.figures, args.quiet);
+    // The clips of output.animations (before the report, which links them): none for a
+    // shard either.
+    const bool animated = options.shard || args.no_animations ||
+                          animations("surecover batch", options.out, config.animations, args.quiet, options.jobs);
     // The report and OMPL log describe the whole config: not for a shard either.
     const bool reported = options.shard || args.no_report || write_reports("surecover batch", options.out, args.quiet, options.jobs);
-    return outcome.failed > 0 || outcome.violated > 0 || !drawn || !reported ? kExitFailure : kExitOk;
+    return outcome.failed > 0 || outcome.violated > 0 || !drawn || !animated || !reported ? kExitFailure : kExitOk;
   } catch (const io::InputError& e) {
     std::cerr << "surecover batch: error: " << io::one_line(e.what()) << "\n";
     return kExitBadInput;
@@ -98,7 +130,8 @@ void add_batch_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--resume", args->resume, "Keep finished runs whose map, parameters and tool version are unchanged");
   cmd->add_flag("--quiet", args->quiet, "No progress output");
   cmd->add_flag("--no-figures", args->no_figures, "Do not draw the figures of output.figures after planning");
-  cmd->add_flag("--no-report", args->no_report, "Do not write DIR/index.html and DIR/ompl.log after planning");
+  cmd->add_flag("--no-animations", args->no_animations, "Do not write the clips of output.animations after planning");
+  cmd->add_flag("--no-report", args->no_report, "Do not write DIR/index.html, the step viewers and DIR/ompl.log after planning");
   cmd->add_flag("--validate", args->validate, "Run every plan in the independent simulator and add its findings to summary.csv");
   cmd->add_option("--validate-trials", args->validate_trials, "Simulated executions per run with --validate")->capture_default_str();
   cmd->add_option("--validate-points", args->validate_points, "Region points checked per run with --validate")->capture_default_str();
@@ -109,13 +142,15 @@ void add_merge_command(CLI::App& app, int& exit_code) {
   auto shards = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>();
   auto no_figures = std::make_shared<bool>(false);
+  auto no_animations = std::make_shared<bool>(false);
   auto no_report = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("merge", "Combine the result directories of shards into one");
   cmd->add_option("shards", *shards, "Shard result directories")->required();
   cmd->add_option("--out", *out, "Merged result directory")->required();
   cmd->add_flag("--no-figures", *no_figures, "Do not draw the figures of the config's output.figures");
-  cmd->add_flag("--no-report", *no_report, "Do not write DIR/index.html and DIR/ompl.log");
-  cmd->callback([shards, out, no_figures, no_report, &exit_code] {
+  cmd->add_flag("--no-animations", *no_animations, "Do not write the clips of the config's output.animations");
+  cmd->add_flag("--no-report", *no_report, "Do not write DIR/index.html, the step viewers and DIR/ompl.log");
+  cmd->callback([shards, out, no_figures, no_animations, no_report, &exit_code] {
     try {
       std::vector<std::filesystem::path> dirs(shards->begin(), shards->end());
       const batch::BatchOutcome o = batch::merge_results(dirs, *out);
@@ -124,8 +159,11 @@ void add_merge_command(CLI::App& app, int& exit_code) {
         std::cerr << "surecover merge: warning: " << o.missing << " of " << o.jobs
                   << " jobs are in none of the shards (a shard not given, not run or not finished)\n";
       const bool drawn = *no_figures || figures("surecover merge", *out, batch::figure_settings_of(*out), false);
-      const bool reported = *no_report || write_reports("surecover merge", *out, false, 0);
-      exit_code = o.failed > 0 || o.missing > 0 || !drawn || !reported ? kExitFailure : kExitOk;
+      const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      const bool animated =
+          *no_animations || animations("surecover merge", *out, batch::animation_settings_of(*out), false, threads);
+      const bool reported = *no_report || write_reports("surecover merge", *out, false, threads);
+      exit_code = o.failed > 0 || o.missing > 0 || !drawn || !animated || !reported ? kExitFailure : kExitOk;
     } catch (const io::InputError& e) {
       std::cerr << "surecover merge: error: " << io::one_line(e.what()) << "\n";
       exit_code = kExitBadInput;

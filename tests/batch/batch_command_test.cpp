@@ -28,6 +28,9 @@ using testing::slurp;
 using testing::TempDir;
 
 const std::set<std::string> kRunFiles = {"plan.json", "ccr.wkt", "ccr.geojson", "envelope.wkt", "job.json"};
+// ... and once the report is written, the run's step viewer.
+const std::set<std::string> kReportedRunFiles = {"plan.json", "ccr.wkt", "ccr.geojson", "envelope.wkt", "job.json",
+                                                 "viewer.html"};
 const std::string kSquare = repo_path("maps/small/square.yaml");
 const std::string kLShape = repo_path("maps/small/l_shape.yaml");
 
@@ -36,15 +39,16 @@ struct Counts {
 };
 
 // The counts of "surecover batch: N jobs (R ran, S up to date, F failed) in T s -> DIR",
-// stdout's first line; a second one may tell where the figures went, a third where the
-// report went.
+// stdout's first line; then where the figures, the animations and the report went.
 Counts counts(const Outcome& r) {
   std::smatch m;
   Counts c;
   const std::regex line(
       "^surecover (batch|merge): (\\d+) jobs \\((\\d+) ran, (\\d+) up to date, (\\d+) failed\\) in [^ ]+ s -> [^\n]+\n"
       "(surecover (batch|merge): \\d+ figures in [^ ]+ s -> [^\n]+\n)?"
-      "(surecover (batch|merge): report \\(\\d+ figures inlined, \\d+ KB\\) and OMPL log in [^ ]+ s -> [^\n]+\n)?$");
+      "(surecover (batch|merge): \\d+ animations \\([^\n]+\\) in [^ ]+ s -> [^\n]+\n)?"
+      "(surecover (batch|merge): report \\(\\d+ figures inlined, \\d+ KB\\), \\d+ step viewers \\(\\d+ KB\\) and OMPL log "
+      "in [^ ]+ s -> [^\n]+\n)?$");
   if (!std::regex_match(r.out, m, line)) {
     ADD_FAILURE() << "unexpected stdout: " << r.out << "\nstderr: " << r.err;
     return c;
@@ -86,12 +90,14 @@ void expect_no_temporaries(const fs::path& out) {
   }
 }
 
-// Every run folder holds its five files (only job.json when the job failed).
+// Every run folder holds its five files (only job.json when the job failed), and maybe the
+// step viewer and the clip written after planning.
 void expect_complete_runs(const fs::path& out) {
   for (const fs::path& run : testing::run_folders(out)) {
     SCOPED_TRACE(run.string());
     std::set<std::string> names;
     for (const auto& e : fs::directory_iterator(run)) names.insert(e.path().filename().string());
+    for (const char* later : {"viewer.html", "animation.mp4", "animation.gif"}) names.erase(later);
     const json job = json::parse(slurp(run / "job.json"));
     if (job["status"] == "ok") EXPECT_EQ(names, kRunFiles);
     else EXPECT_EQ(names, std::set<std::string>{"job.json"});
@@ -125,7 +131,7 @@ TEST_F(BatchCommand, FailingEnvironmentsExitOneAndTheOthersAreComplete) {
   EXPECT_NE(summary.find("\nsquare,4,0.3,ok,"), std::string::npos) << summary;
   for (const std::string env : {"invalid", "missing", "narrow"})
     EXPECT_NE(summary.find("\n" + env + ",4,0.3,failed,"), std::string::npos) << summary;
-  EXPECT_EQ(dir_.entries(out / "runs/square/theta_4.0"), kRunFiles);
+  EXPECT_EQ(dir_.entries(out / "runs/square/theta_4.0"), kReportedRunFiles);
   expect_complete_runs(out);
   expect_no_temporaries(out);
 
@@ -143,7 +149,7 @@ TEST_F(BatchCommand, GoodRunExitsZeroAndUsesTheConfigsOutputDir) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   expect_counts(r, 1, 1, 0, 0);
   EXPECT_NE(r.out.find("-> " + (dir_ / "results/here").string()), std::string::npos) << r.out;
-  EXPECT_EQ(dir_.entries(dir_ / "results/here/runs/square/theta_4.0"), kRunFiles);
+  EXPECT_EQ(dir_.entries(dir_ / "results/here/runs/square/theta_4.0"), kReportedRunFiles);
   // The figures of output.figures (default PNG and SVG) are drawn after planning.
   EXPECT_NE(r.out.find("figures in"), std::string::npos) << r.out;
   EXPECT_EQ(dir_.entries(dir_ / "results/here/figures"),
@@ -180,6 +186,48 @@ TEST_F(BatchCommand, FiguresFollowTheConfigAndAreLeftOutOfShards) {
   r = surecover({"batch", off.string(), "--out", (dir_ / "off").string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "off/figures"));
+}
+
+TEST_F(BatchCommand, AnimationsFollowTheConfigAreLinkedAndLeftOutOfShards) {
+  const std::string envs = "environments:\n  - { name: square, map: " + kSquare + " }\n";
+  const fs::path config = dir_.write(
+      "clips.yaml", "name: clips\ntheta_max_deg: [3.0, 4.0]\n" + envs +
+                        "output: { figures: false, animations: { format: gif, fps: 5, duration: 1, width: 240 } }\n");
+  Outcome r = surecover({"batch", config.string(), "--out", (dir_ / "a").string(), "--jobs", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_counts(r, 2, 2, 0, 0);
+  EXPECT_NE(r.out.find("2 animations (gif"), std::string::npos) << r.out;
+  const std::string index = slurp(dir_ / "a/index.html");
+  for (const char* theta : {"theta_3.0", "theta_4.0"}) {
+    const fs::path clip = dir_ / "a/runs/square" / theta / "animation.gif";
+    ASSERT_TRUE(fs::is_regular_file(clip)) << clip;
+    EXPECT_EQ(slurp(clip).rfind("GIF89a", 0), 0u);
+    EXPECT_NE(index.find("runs/square/" + std::string(theta) + "/animation.gif"), std::string::npos) << "linked";
+  }
+  expect_complete_runs(dir_ / "a");  // the clip aside
+  expect_no_temporaries(dir_ / "a");
+
+  // A shard writes none; the merge writes those its manifest records.
+  for (const char* k : {"1", "2"}) {
+    r = surecover({"batch", config.string(), "--out", (dir_ / ("s" + std::string(k))).string(), "--shard",
+                   std::string(k) + "/2"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    for (const auto& e : testing::entries_below(dir_ / ("s" + std::string(k))))
+      EXPECT_EQ(e.find("animation."), std::string::npos) << e;
+  }
+  r = surecover({"merge", (dir_ / "s1").string(), (dir_ / "s2").string(), "--out", (dir_ / "m").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(slurp(dir_ / "m/runs/square/theta_4.0/animation.gif"), slurp(dir_ / "a/runs/square/theta_4.0/animation.gif"))
+      << "the same clip, deterministic";
+
+  // --no-animations, and the default: off.
+  r = surecover({"batch", config.string(), "--out", (dir_ / "none").string(), "--no-animations"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "none/runs/square/theta_4.0/animation.gif"));
+  const fs::path plain = dir_.write("plain.yaml", "name: plain\ntheta_max_deg: [4.0]\n" + envs + "output: { figures: false }\n");
+  r = surecover({"batch", plain.string(), "--out", (dir_ / "plain").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(dir_.entries(dir_ / "plain/runs/square/theta_4.0"), kReportedRunFiles);
 }
 
 TEST_F(BatchCommand, ValidateAddsSimulatorFindingsAndResumeValidatesWithoutReplanning) {
@@ -362,7 +410,7 @@ TEST_F(BatchCommand, ResumeRerunsFailedJobs) {
   r = surecover({"batch", config.string(), "--out", out, "--resume"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   expect_counts(r, 1, 1, 0, 0);
-  EXPECT_EQ(dir_.entries(fs::path(out) / "runs/late/theta_4.0"), kRunFiles);
+  EXPECT_EQ(dir_.entries(fs::path(out) / "runs/late/theta_4.0"), kReportedRunFiles);
 }
 
 // ---------------------------------------------------------------------------------------

@@ -400,6 +400,43 @@ TEST(BatchConfig, FiguresDefaultOnOffAndSettings) {
   EXPECT_TRUE(s.figures.path);
 }
 
+TEST(BatchConfig, AnimationsDefaultOffOnAndSettings) {
+  const BatchConfig d = parse_batch_config("name: f\ntheta_max_deg: [1]\n" + std::string(kEnv), kFile);
+  EXPECT_FALSE(d.animations.enabled) << "off by default";
+  const BatchConfig on = parse_batch_config("name: f\ntheta_max_deg: [1]\n" + kEnv + "output: { animations: true }\n", kFile);
+  EXPECT_TRUE(on.animations.enabled);
+  EXPECT_EQ(on.animations.format, "mp4");
+  EXPECT_EQ(on.animations.fps, 0) << "the format's default";
+  EXPECT_EQ(on.animations.duration_s, 0.0);
+  EXPECT_EQ(on.animations.width_px, 0);
+  const BatchConfig s = parse_batch_config(
+      "name: f\ntheta_max_deg: [1]\n" + kEnv + "output:\n  animations: { format: gif, fps: 12, duration: 20.5, width: 640 }\n",
+      kFile);
+  EXPECT_TRUE(s.animations.enabled) << "settings turn them on";
+  EXPECT_EQ(s.animations.format, "gif");
+  EXPECT_EQ(s.animations.fps, 12);
+  EXPECT_EQ(s.animations.duration_s, 20.5);
+  EXPECT_EQ(s.animations.width_px, 640);
+  EXPECT_FALSE(parse_batch_config("name: f\ntheta_max_deg: [1]\n" + kEnv + "output: { animations: false }\n", kFile)
+                   .animations.enabled);
+}
+
+TEST(BatchConfigErrors, Animations) {
+  const std::string head = "name: t\ntheta_max_deg: [1]\n" + kEnv;
+  expect_error(head + "output: { animations: often }\n", 5, 23, "output.animations", {"true or false"});
+  expect_error(head + "output: { animations: [mp4] }\n", 5, 23, "output.animations", {"mapping"});
+  expect_error(head + "output: { animations: { format: avi } }\n", 5, 33, "output.animations.format", {"mp4 or gif", "avi"});
+  expect_error(head + "output: { animations: { fps: 0 } }\n", 5, 30, "output.animations.fps", {"1 .. 60"});
+  expect_error(head + "output: { animations: { fps: -5 } }\n", 5, 30, "output.animations.fps", {"1 .. 60"});
+  expect_error(head + "output: { animations: { fps: 2.5 } }\n", 5, 30, "output.animations.fps", {"whole number"});
+  expect_error(head + "output: { animations: { format: gif, fps: 60 } }\n", 5, 43, "output.animations.fps", {"1 .. 50 for GIF"});
+  expect_error(head + "output: { animations: { duration: 0 } }\n", 5, 35, "output.animations.duration", {"> 0"});
+  expect_error(head + "output: { animations: { duration: 7200 } }\n", 5, 35, "output.animations.duration", {"3600"});
+  expect_error(head + "output: { animations: { width: 1281 } }\n", 5, 32, "output.animations.width", {"even", "200 .. 3840"});
+  expect_error(head + "output: { animations: { width: 100 } }\n", 5, 32, "output.animations.width", {"200 .. 3840"});
+  expect_error(head + "output: { animations: { speed: 2 } }\n", 5, 25, "output.animations.speed", {"unknown key"});
+}
+
 TEST(BatchConfigErrors, GridMapSettings) {
   const std::string head = "name: t\ntheta_max_deg: [1]\nenvironments:\n";
   expect_error(head + "  - { name: a, map: a.map, cell_size: -1 }\n", 4, 39, "environments[0].cell_size", {"positive"});

@@ -320,7 +320,7 @@ BatchConfig parse_batch_config(const std::string& text, const std::filesystem::p
   }
   if (const YAML::Node out = root["output"]; Reader::given(out)) {
     if (!out.IsMap()) r.fail(out, "output", "expected a mapping like { dir: ../out/paper }");
-    r.only_keys(out, {"dir", "figures", "animations"}, "output");
+    r.only_keys(out, {"dir", "figures", "animations", "viewers"}, "output");
     if (Reader::given(out["dir"])) {
       const std::string dir = r.string(out["dir"], "output.dir");
       if (dir.empty()) r.fail(out["dir"], "output.dir", "must not be empty");
@@ -328,6 +328,7 @@ BatchConfig parse_batch_config(const std::string& text, const std::filesystem::p
     }
     if (const YAML::Node f = out["figures"]; Reader::given(f)) config.figures = r.figures(f, "output.figures");
     if (const YAML::Node a = out["animations"]; Reader::given(a)) config.animations = r.animations(a, "output.animations");
+    if (const YAML::Node v = out["viewers"]; Reader::given(v)) config.viewers = r.boolean(v, "output.viewers");
   }
   return config;
 }

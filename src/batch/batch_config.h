@@ -57,6 +57,7 @@ struct BatchConfig {
   std::optional<std::filesystem::path> output_dir;  // resolved against the config's folder
   FigureSettings figures;
   AnimationSettings animations;
+  bool viewers = true;  // output.viewers: the report's step viewer of every run
 };
 
 // Reads and checks a config. Paths inside are relative to the config file's folder.

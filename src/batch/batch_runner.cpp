@@ -459,6 +459,7 @@ BatchOutcome run_batch(const BatchConfig& config, const BatchOptions& options) {
       {"peak_rss_mb", peak_rss_mb()},
       {"figures", figures_json(config.figures)},
       {"animations", animations_json(config.animations)},
+      {"viewers", config.viewers},
   };
   io::write_file_atomically(options.out / "manifest.json", json_text(manifest));
   return outcome;
@@ -584,6 +585,19 @@ FigureSettings figure_settings_of(const fs::path& dir) {
     throw io::InputError((dir / "manifest.json").string() + ": figures: " + e.what());
   }
   return f;
+}
+
+bool viewers_setting_of(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::exists(dir / "manifest.json", ec)) return true;
+  try {
+    const json manifest = json::parse(io::read_file(dir / "manifest.json"));
+    return !manifest.contains("viewers") || manifest.at("viewers").get<bool>();
+  } catch (const io::InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw io::InputError((dir / "manifest.json").string() + ": viewers: " + e.what());
+  }
 }
 
 AnimationSettings animation_settings_of(const fs::path& dir) {

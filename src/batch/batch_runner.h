@@ -58,4 +58,8 @@ FigureSettings figure_settings_of(const std::filesystem::path& dir);
 // The same for the animation settings (output.animations): off when none are recorded.
 AnimationSettings animation_settings_of(const std::filesystem::path& dir);
 
+// Whether the report writes the runs' step viewers (output.viewers): true unless the
+// manifest (if any) says false.
+bool viewers_setting_of(const std::filesystem::path& dir);
+
 }  // namespace surecover::batch

@@ -110,7 +110,7 @@ int run_batch_command(const BatchArgs& args) {
     const bool animated = options.shard || args.no_animations ||
                           animations("surecover batch", options.out, config.animations, args.quiet, options.jobs);
     // The report and OMPL log describe the whole config: not for a shard either.
-    const bool reported = options.shard || args.no_report || write_reports("surecover batch", options.out, args.quiet, options.jobs);
+    const bool reported = options.shard || args.no_report || write_reports("surecover batch", options.out, args.quiet, options.jobs, config.viewers);
     return outcome.failed > 0 || outcome.violated > 0 || !drawn || !animated || !reported ? kExitFailure : kExitOk;
   } catch (const io::InputError& e) {
     std::cerr << "surecover batch: error: " << io::one_line(e.what()) << "\n";
@@ -162,7 +162,8 @@ void add_merge_command(CLI::App& app, int& exit_code) {
       const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
       const bool animated =
           *no_animations || animations("surecover merge", *out, batch::animation_settings_of(*out), false, threads);
-      const bool reported = *no_report || write_reports("surecover merge", *out, false, threads);
+      const bool reported =
+          *no_report || write_reports("surecover merge", *out, false, threads, batch::viewers_setting_of(*out));
       exit_code = o.failed > 0 || o.missing > 0 || !drawn || !animated || !reported ? kExitFailure : kExitOk;
     } catch (const io::InputError& e) {
       std::cerr << "surecover merge: error: " << io::one_line(e.what()) << "\n";

@@ -1,6 +1,7 @@
 // Purpose: the report and diff subcommands.
 #include "cli/report_command.h"
 
+#include "batch/batch_runner.h"
 #include "cli/exit_codes.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
@@ -54,14 +55,15 @@ int run_diff_command(const DiffArgs& args) {
 
 }  // namespace
 
-bool write_reports(const char* what, const fs::path& dir, bool quiet, int threads) {
+bool write_reports(const char* what, const fs::path& dir, bool quiet, int threads, bool viewers) {
   try {
     const auto t0 = std::chrono::steady_clock::now();
     reports::write_ompl_log(dir);
     // The viewers first: the index links those that exist.
-    const reports::ViewerSummary v = reports::write_run_viewers(
-        reports::read_result_input(dir),
-        threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+    const reports::ViewerSummary v =
+        viewers ? reports::write_run_viewers(reports::read_result_input(dir),
+                                             threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())))
+                : reports::ViewerSummary{};
     const reports::ReportSummary s = reports::write_index_html(dir);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!quiet)
@@ -78,12 +80,14 @@ bool write_reports(const char* what, const fs::path& dir, bool quiet, int thread
 void add_report_command(CLI::App& app, int& exit_code) {
   auto dir = std::make_shared<std::string>();
   auto quiet = std::make_shared<bool>(false);
+  auto no_viewers = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand("report", "Write RESULT_DIR/index.html (one self-contained page), a step viewer per run "
                                                "(runs/<env>/theta_<v>/viewer.html) and RESULT_DIR/ompl.log");
   cmd->add_option("dir", *dir, "Result directory of surecover batch or merge (or the folder of one surecover plan: its "
                               "step viewer only)")->required();
   cmd->add_flag("--quiet", *quiet, "No output but errors");
-  cmd->callback([dir, quiet, &exit_code] {
+  cmd->add_flag("--no-viewers", *no_viewers, "Do not write the runs' step viewers (also off when the config's output.viewers is false)");
+  cmd->callback([dir, quiet, no_viewers, &exit_code] {
     std::error_code ec;
     if (!fs::is_directory(*dir, ec)) {
       std::cerr << "surecover report: error: " << *dir << ": not a directory\n";
@@ -92,6 +96,11 @@ void add_report_command(CLI::App& app, int& exit_code) {
     }
     // The folder of one `surecover plan`: only its step viewer.
     if (fs::exists(fs::path(*dir) / "plan.json", ec) && !fs::exists(fs::path(*dir) / "summary.csv", ec)) {
+      if (*no_viewers) {
+        std::cerr << "surecover report: error: --no-viewers: " << *dir << " is one plan's folder: its report is its viewer\n";
+        exit_code = kExitBadInput;
+        return;
+      }
       try {
         const auto t0 = std::chrono::steady_clock::now();
         const fs::path page = reports::write_run_viewer(*dir, "");
@@ -107,14 +116,16 @@ void add_report_command(CLI::App& app, int& exit_code) {
       return;
     }
     // An unreadable result directory is bad input; the page is written only when it reads.
+    bool viewers = !*no_viewers;
     try {
       reports::read_result_input(*dir);
+      viewers = viewers && batch::viewers_setting_of(*dir);
     } catch (const io::InputError& e) {
       std::cerr << "surecover report: error: " << io::one_line(e.what()) << "\n";
       exit_code = kExitBadInput;
       return;
     }
-    exit_code = write_reports("surecover report", *dir, *quiet, 0) ? kExitOk : kExitBadInput;
+    exit_code = write_reports("surecover report", *dir, *quiet, 0, viewers) ? kExitOk : kExitBadInput;
   });
 }
 

@@ -228,6 +228,18 @@ TEST_F(BatchCommand, AnimationsFollowTheConfigAreLinkedAndLeftOutOfShards) {
   r = surecover({"batch", plain.string(), "--out", (dir_ / "plain").string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(dir_.entries(dir_ / "plain/runs/square/theta_4.0"), kReportedRunFiles);
+
+  // output.viewers: false writes the report without them, and so does `report` later.
+  const fs::path bare = dir_.write("bare.yaml", "name: bare\ntheta_max_deg: [4.0]\n" + envs +
+                                                    "output: { figures: false, viewers: false }\n");
+  r = surecover({"batch", bare.string(), "--out", (dir_ / "bare").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(dir_.entries(dir_ / "bare/runs/square/theta_4.0"), kRunFiles);
+  EXPECT_NE(r.out.find("0 step viewers"), std::string::npos) << r.out;
+  r = surecover({"report", (dir_ / "bare").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(dir_.entries(dir_ / "bare/runs/square/theta_4.0"), kRunFiles);
+  EXPECT_TRUE(fs::exists(dir_ / "bare/index.html"));
 }
 
 TEST_F(BatchCommand, ValidateAddsSimulatorFindingsAndResumeValidatesWithoutReplanning) {

@@ -421,6 +421,13 @@ TEST(BatchConfig, AnimationsDefaultOffOnAndSettings) {
                    .animations.enabled);
 }
 
+TEST(BatchConfig, ViewersDefaultOn) {
+  EXPECT_TRUE(parse_batch_config("name: f\ntheta_max_deg: [1]\n" + std::string(kEnv), kFile).viewers);
+  EXPECT_FALSE(parse_batch_config("name: f\ntheta_max_deg: [1]\n" + kEnv + "output: { viewers: false }\n", kFile).viewers);
+  expect_error("name: t\ntheta_max_deg: [1]\n" + kEnv + "output: { viewers: sometimes }\n", 5, 20, "output.viewers",
+               {"true or false"});
+}
+
 TEST(BatchConfigErrors, Animations) {
   const std::string head = "name: t\ntheta_max_deg: [1]\n" + kEnv;
   expect_error(head + "output: { animations: often }\n", 5, 23, "output.animations", {"true or false"});

@@ -82,6 +82,20 @@ TEST(ViewerHtml, SamePlanSameBytes) {
       << "as the batch wrote it";
 }
 
+TEST(ViewerHtml, NoViewersFlagLeavesThemOut) {
+  const TempDir scratch;
+  copy_tree(smoke_results(), scratch / "results");
+  for (const auto& e : fs::recursive_directory_iterator(scratch / "results"))
+    if (e.path().filename() == "viewer.html") fs::remove(e.path());
+  const auto o = run_surecover({"report", (scratch / "results").string(), "--no-viewers"}, scratch.path());
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_NE(o.out.find("0 step viewers"), std::string::npos) << o.out;
+  EXPECT_FALSE(fs::exists(scratch / "results/runs/square/theta_1.0/viewer.html"));
+  const std::string index = slurp(scratch / "results/index.html");
+  EXPECT_EQ(html_count(index, "//table[@id='viewers']"), 0);
+  EXPECT_EQ(html_count(index, "//a[contains(@href, 'viewer.html')]"), 0);
+}
+
 TEST(ViewerHtml, ReportCommandOnThePlanFolderWritesItsViewer) {
   const TempDir scratch;
   copy_tree(smoke_results() / "runs/square/theta_3.0", scratch / "plan");

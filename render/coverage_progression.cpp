@@ -7,6 +7,7 @@
 #include "planner/coverage/region_union.h"
 #include "planner/cspace/configuration_space.h"
 #include "planner/cspace/ray_shooter.h"
+#include "planner/geometry/convex_clip.h"
 #include "planner/geometry/environment.h"
 #include "planner/plan/planner.h"
 
@@ -26,6 +27,13 @@ using StepKey = std::array<double, 8>;
 
 StepKey key_of(const SavedStep& s) {
   return {s.from_p.x(), s.from_p.y(), s.from_q.x(), s.from_q.y(), s.to_p.x(), s.to_p.y(), s.to_q.x(), s.to_q.y()};
+}
+
+// Bounding box (lo, hi) of a ring.
+std::pair<Vec2, Vec2> bounds(const Ring& ring) {
+  Vec2 lo = ring.front(), hi = ring.front();
+  for (const Vec2& v : ring) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  return {lo, hi};
 }
 
 }  // namespace
@@ -76,6 +84,23 @@ CoverageProgression::CoverageProgression(const SavedPlan& plan, int threads) : t
   work();
   for (std::thread& t : pool) t.join();
 
+  // The tiles: W's bounding box, grown by rho (every region lies in W), cut kTiles x kTiles.
+  {
+    const Vec2 lo = environment->min_corner() - Vec2(plan.robot_radius, plan.robot_radius);
+    const Vec2 hi = environment->max_corner() + Vec2(plan.robot_radius, plan.robot_radius);
+    const Vec2 size = (hi - lo) / kTiles;
+    for (int j = 0; j < kTiles; ++j)
+      for (int i = 0; i < kTiles; ++i) {
+        Tile tile;
+        tile.lo = lo + Vec2(i * size.x(), j * size.y());
+        tile.hi = lo + Vec2((i + 1) * size.x(), (j + 1) * size.y());
+        if (i + 1 == kTiles) tile.hi.x() = hi.x();
+        if (j + 1 == kTiles) tile.hi.y() = hi.y();
+        tile.ring = {tile.lo, {tile.hi.x(), tile.lo.y()}, tile.hi, {tile.lo.x(), tile.hi.y()}};
+        tiles_.push_back(std::move(tile));
+      }
+  }
+
   // The nominal execution: from the start, drive along each commanded heading to dC.
   plan_lengths_.assign(plan.steps.size() + 1, 0.0);
   try {
@@ -108,16 +133,54 @@ const CoverageSnapshot& CoverageProgression::advance_to(std::size_t steps) {
   if (steps < current_.steps || steps > region_of_step_.size())
     throw std::invalid_argument("CoverageProgression::advance_to: step " + std::to_string(steps) + " is not in [" +
                                 std::to_string(current_.steps) + ", " + std::to_string(region_of_step_.size()) + "]");
-  std::vector<MultiPolygon> fresh;
+  std::vector<const MultiPolygon*> fresh;
   for (std::size_t k = current_.steps; k < steps; ++k)
-    if (first_occurrence_[k]) fresh.push_back(regions_[region_of_step_[k]]);
-  current_.added = fresh.empty() ? MultiPolygon{} : union_all(fresh, threads_);
-  if (!current_.added.empty()) {
-    current_.covered = current_.covered.empty() ? current_.added : union_all({current_.covered, current_.added}, 1);
-    current_.area = area(current_.covered);
-  }
+    if (first_occurrence_[k]) fresh.push_back(&regions_[region_of_step_[k]]);
   current_.steps = steps;
   current_.plan_length = plan_lengths_[steps];
+  current_.added.clear();
+  if (fresh.empty()) return current_;
+  std::vector<MultiPolygon> copies;
+  copies.reserve(fresh.size());
+  for (const MultiPolygon* r : fresh) copies.push_back(*r);
+  current_.added = union_all(copies, threads_);
+
+  // Each tile's coverage grows by the pieces of the fresh regions inside it (the regions
+  // are convex: one convex clip each). Tiles are independent: on threads, deterministic.
+  std::vector<std::size_t> touched;
+  std::vector<std::vector<MultiPolygon>> pieces(tiles_.size());
+  for (std::size_t t = 0; t < tiles_.size(); ++t) {
+    const Tile& tile = tiles_[t];
+    for (const MultiPolygon* r : fresh) {
+      if (r->empty()) continue;
+      const Ring& outer = r->front().outer;  // a Theorem-1 region: one convex polygon
+      const auto [lo, hi] = bounds(outer);
+      if (hi.x() < tile.lo.x() || lo.x() > tile.hi.x() || hi.y() < tile.lo.y() || lo.y() > tile.hi.y()) continue;
+      Ring piece = clip_convex(outer, tile.ring);
+      if (!piece.empty()) pieces[t].push_back({Polygon{std::move(piece), {}}});
+    }
+    if (!pieces[t].empty()) touched.push_back(t);
+  }
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t i = next++; i < touched.size(); i = next++) {
+      Tile& tile = tiles_[touched[i]];
+      std::vector<MultiPolygon>& parts = pieces[touched[i]];
+      if (!tile.covered.empty()) parts.push_back(std::move(tile.covered));
+      tile.covered = union_all(parts, 1);
+      tile.area = area(tile.covered);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min<int>(threads_, static_cast<int>(touched.size())); ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  current_.covered.clear();
+  current_.area = 0.0;
+  for (const Tile& tile : tiles_) {
+    current_.covered.insert(current_.covered.end(), tile.covered.begin(), tile.covered.end());
+    current_.area += tile.area;
+  }
   return current_;
 }
 

@@ -17,7 +17,10 @@ struct CoverageSnapshot {
   std::size_t steps = 0;     // steps executed, 0 .. plan steps
   double area = 0.0;         // m^2 of `covered`
   double plan_length = 0.0;  // metres the nominal execution drove in those steps
-  MultiPolygon covered;      // union of the regions of those steps (as the planner builds the CCR)
+  // The union of the regions of those steps (as the planner builds the CCR), as the pieces
+  // of a grid of tiles: polygons that touch along tile lines, never overlap. Fill them as
+  // one path (even-odd) or union them for one valid geometry.
+  MultiPolygon covered;
   // Union of the regions of the steps since the previous snapshot (the last advance_to):
   // covered = previous covered + added. May overlap the previous coverage.
   MultiPolygon added;
@@ -53,7 +56,8 @@ class CoverageProgression {
 
   // Executes steps up to `steps` (>= current().steps, <= steps(); throws
   // std::invalid_argument otherwise) and returns the new snapshot: one Clipper union of
-  // the regions first crossed since the last call, and one with the coverage so far.
+  // the regions first crossed since the last call (`added`), and, in every tile they reach,
+  // one of their pieces there with the tile's coverage so far.
   const CoverageSnapshot& advance_to(std::size_t steps);
   const CoverageSnapshot& current() const { return current_; }
 
@@ -61,6 +65,18 @@ class CoverageProgression {
   std::vector<MultiPolygon> regions_;  // distinct step regions, in order of first occurrence
   std::vector<std::size_t> region_of_step_;  // per step: its index into regions_
   std::vector<bool> first_occurrence_;       // per step: the first with that region
+  // The coverage so far, kept per tile of a kTiles x kTiles grid over W: a union costs
+  // about (vertices x edges crossing a sweep line), so many small unions of the tiles a
+  // block touches are far cheaper than one of the whole region (the open room at 1 degree:
+  // 33,000 vertices).
+  static constexpr int kTiles = 16;
+  struct Tile {
+    Vec2 lo{0, 0}, hi{0, 0};
+    Ring ring;             // the tile, counter-clockwise
+    MultiPolygon covered;  // the coverage so far inside the tile
+    double area = 0.0;
+  };
+  std::vector<Tile> tiles_;
   std::vector<double> plan_lengths_;
   double free_area_ = 0.0;
   int threads_ = 1;

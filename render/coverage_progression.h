@@ -1,7 +1,7 @@
 // Purpose: how the certainly covered region of a saved plan grows, step by step: the exact
 // union of the Theorem-1 regions of the steps executed so far, its area, and the nominal
 // plan length so far. The one computation behind the animation and the report's viewer;
-// after every step its region equals the run's ccr.wkt.
+// after the last step its region is the run's ccr.wkt.
 #pragma once
 
 #include "planner/geometry/polygon.h"

@@ -1,5 +1,5 @@
 // Purpose: the coverage progression of a saved plan (render/coverage_progression.h): after
-// every step its region is the run's ccr.wkt and its length the plan's, blocks grow it
+// all steps its region is the run's ccr.wkt and its length the plan's, blocks grow it
 // monotonically to the same region, and the boundaries of blocks are spread evenly.
 #include "io/wkt.h"
 #include "planner/coverage/region_union.h"
@@ -23,7 +23,7 @@ std::vector<fs::path> smoke_runs() {
   return runs;
 }
 
-TEST(CoverageProgression, AfterEveryStepTheRegionIsTheRunsCcrAndTheLengthThePlans) {
+TEST(CoverageProgression, AfterAllStepsTheRegionIsTheRunsCcrAndTheLengthThePlans) {
   const std::vector<fs::path> runs = smoke_runs();
   ASSERT_EQ(runs.size(), 8u);
   for (const fs::path& run : runs) {

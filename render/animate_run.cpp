@@ -61,6 +61,9 @@ AnimationReport animate_run(const std::filesystem::path& run_dir, const std::fil
                             const AnimationOptions& options) {
   const AnimationFormat format = animation_format(output);
   resolved_options(options, format, 0);  // range checks before any reading
+  std::error_code ec;
+  if (const std::filesystem::path folder = output.parent_path(); !folder.empty() && !std::filesystem::is_directory(folder, ec))
+    throw io::InputError(output.string() + ": cannot be written: " + folder.string() + " is not a directory");
   const auto t0 = Clock::now();
   const SavedPlan plan = read_saved_plan(run_dir);
   const AnimationOptions o = resolved_options(options, format, plan.steps.size());

@@ -181,7 +181,9 @@ const fs::path& smoke_results() {
     if (fd < 0 || ::flock(fd, LOCK_EX) != 0) throw std::runtime_error("cannot lock " + lock_file);
     const TempDir scratch;
     const Outcome o = run_surecover(
-        {"batch", std::string(SURECOVER_SOURCE_DIR) + "/configs/smoke.yaml", "--out", out.string(), "--resume", "--quiet"},
+        // No report: no render test reads it, and its step viewers would cost every process.
+        {"batch", std::string(SURECOVER_SOURCE_DIR) + "/configs/smoke.yaml", "--out", out.string(), "--resume", "--quiet",
+         "--no-report"},
         scratch);
     ::close(fd);  // releases the lock
     if (o.exit_code != 0) throw std::runtime_error("surecover batch configs/smoke.yaml failed: " + o.err);

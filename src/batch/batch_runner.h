@@ -55,4 +55,11 @@ BatchOutcome merge_results(const std::vector<std::filesystem::path>& shards,
 // io::InputError naming the manifest when it is unreadable or malformed.
 FigureSettings figure_settings_of(const std::filesystem::path& dir);
 
+// The same for the animation settings (output.animations): off when none are recorded.
+AnimationSettings animation_settings_of(const std::filesystem::path& dir);
+
+// Whether the report writes the runs' step viewers (output.viewers): true unless the
+// manifest (if any) says false.
+bool viewers_setting_of(const std::filesystem::path& dir);
+
 }  // namespace surecover::batch

@@ -1,11 +1,13 @@
 // Purpose: the surecover command line: one subcommand per job.
 #include "cli/exit_codes.h"
+#include "cli/animate_command.h"
 #include "cli/batch_command.h"
 #include "cli/import_command.h"
 #include "cli/plan_command.h"
 #include "cli/render_command.h"
 #include "cli/report_command.h"
 #include "cli/validate_command.h"
+#include "cli/version_command.h"
 
 #include <CLI/CLI.hpp>
 
@@ -25,9 +27,11 @@ int main(int argc, char** argv) {
   surecover::cli::add_batch_command(app, exit_code);
   surecover::cli::add_merge_command(app, exit_code);
   surecover::cli::add_render_command(app, exit_code);
+  surecover::cli::add_animate_command(app, exit_code);
   surecover::cli::add_validate_command(app, exit_code);
   surecover::cli::add_report_command(app, exit_code);
   surecover::cli::add_diff_command(app, exit_code);
+  surecover::cli::add_version_command(app);
   // CLI11 reports an unknown first word only as "A subcommand is required": name it.
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;

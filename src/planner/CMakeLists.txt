@@ -37,8 +37,7 @@ surecover_library(surecover_planner
     plan/planner.cpp
     plan/resource_usage.cpp
   PUBLIC_DEPS Eigen3::Eigen Boost::headers Threads::Threads
-  PRIVATE_DEPS PkgConfig::POLYCLIPPING ${LEMON_LIBRARIES})
-target_include_directories(surecover_planner SYSTEM PRIVATE ${LEMON_INCLUDE_DIRS})
+  PRIVATE_DEPS PkgConfig::POLYCLIPPING lemon::lemon)
 # LEMON 1.3's maps use std::allocator::construct, removed in C++20: its one bridge file is
 # built as C++17 (plan/lemon_graphs.h).
 set_source_files_properties(plan/lemon_graphs.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")

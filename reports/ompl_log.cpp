@@ -41,7 +41,7 @@ const std::vector<std::string>& ompl_run_properties() {
     std::vector<std::string> v = {
         "ccr area REAL",         "coverage ratio REAL",  "cspace time REAL",  "edges INTEGER",
         "envelope ratio REAL",   "forays time REAL",     "free area REAL",    "graph time REAL",
-        "nodes INTEGER",         "plan length REAL",     "solved BOOLEAN",    "steps INTEGER",
+        "nodes INTEGER",         "plan length REAL",     "route time REAL",   "solved BOOLEAN",    "steps INTEGER",
         "time REAL",             "union time REAL",      "violations INTEGER"};
     std::sort(v.begin(), v.end());
     return v;
@@ -126,6 +126,7 @@ std::string ompl_log(const ResultInput& result) {
         {"graph time REAL", time("graph")},
         {"nodes INTEGER", r.nodes ? std::to_string(*r.nodes) : ""},
         {"plan length REAL", opt(r.plan_length)},
+        {"route time REAL", time("route")},  // the tour router; the paper's is "forays time"
         {"solved BOOLEAN", r.ok() ? "1" : "0"},
         {"steps INTEGER", r.steps ? std::to_string(*r.steps) : ""},
         {"time REAL", time("wall")},

@@ -299,6 +299,13 @@ json environment_json(const EnvironmentSpec& spec, const LoadedMap& map) {
   json env = {{"name", spec.name}, {"map", spec.map.string()}, {"map_sha256", map.sha256},
               {"radius", spec.radius}, {"layers", layers}, {"theta_max_deg", spec.theta_max_deg}};
   if (spec.start) env["start"] = json::array({spec.start->x(), spec.start->y()});
+  // The planner's stages: a change here is a change of parameters for merge and diff.
+  env["graph"] = {{"builder", graph_kind_name(spec.graph)}, {"node_budget", spec.node_budget}};
+  const auto optional_number = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
+  env["route"] = {{"router", router_name(spec.route.router)},
+                  {"coverage_tolerance", spec.route.coverage_tolerance},
+                  {"max_length", optional_number(spec.route.max_length)},
+                  {"coverage_target", optional_number(spec.route.coverage_target)}};
   if (!map.other_sources.empty()) {
     json sources = json::array();
     for (const auto& [file, sha] : map.other_sources) sources.push_back({{"file", file}, {"sha256", sha}});

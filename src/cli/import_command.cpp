@@ -61,13 +61,13 @@ std::string summary(const ImportArgs& args, const io::ImportedMap& imported) {
     if (g.too_small > 0) out << " (skipped " << g.too_small << " larger ones too small for the robot)";
     out << "\n  traced along cell edges: " << g.holes_traced << " holes, " << g.faces_traced << " faces, area "
         << number(g.free_area) << " m^2";
-    if (g.unreachable_area > 0.0)
-      out << "\n  cut where no position of the robot reaches: " << number(g.unreachable_area) << " m^2 ("
-          << g.reachable_components << " reachable components)";
     const double area = imported.map.environment.area();
     out << "\n  straightened and simplified (tolerance " << number(g.simplify) << " m, free area only removed): "
         << w.holes.size() << " holes, " << g.faces << " faces, area " << number(area) << " m^2 ("
         << number(change_percent(area, g.free_area)) << " %)";
+    if (g.unreachable_area > 0.0)
+      out << "\n  of which cut where no position of the robot reaches: " << number(g.unreachable_area)
+          << " m^2 (C had " << g.reachable_components << " components; one is kept)";
     if (g.pieces_dropped > 0)
       out << "; " << g.pieces_dropped << " cut-off pieces dropped (" << number(g.dropped_area) << " m^2)";
     out << "\n";

@@ -67,11 +67,22 @@ py::dict graph_dict(const PlanResult& r) {
   d["forays"] = r.forays;
   d["regions_built"] = r.regions_built;
   d["builder"] = graph_kind_name(r.graph);
-  d["router"] = router_name(r.router);
   d["layer_nodes"] = r.graph_report.layer_nodes;
   d["face_nodes"] = r.graph_report.face_nodes;
   d["corner_nodes"] = r.graph_report.corner_nodes;
   d["landing_nodes"] = r.graph_report.landing_nodes;
+  d["landing_rounds"] = r.graph_report.landing_rounds;
+  return d;
+}
+
+// plan.json's "route": the router, its settings and what it chose.
+py::dict route_dict(const PlanResult& r, const PlannerOptions& o) {
+  py::dict d;
+  d["router"] = router_name(r.router);
+  d["coverage_tolerance"] = o.route.coverage_tolerance;
+  d["max_length"] = o.route.max_length ? py::object(py::float_(*o.route.max_length)) : py::object(py::none());
+  d["coverage_target"] =
+      o.route.coverage_target ? py::object(py::float_(*o.route.coverage_target)) : py::object(py::none());
   d["chosen_edges"] = r.chosen_edges;
   d["components_visited"] = r.components_visited;
   return d;
@@ -143,6 +154,9 @@ degrees, seconds.
                              "The Theorem-2 envelope as polygons of (n, 2) rings")
       .def_property_readonly("graph", [](R p) { return graph_dict(p.result); },
                              "nodes, edges, start_node, start_component_nodes, start_rule, forays, regions_built")
+      .def_property_readonly("route", [](R p) { return route_dict(p.result, p.options); },
+                             "plan.json's route: router, coverage_tolerance, max_length, coverage_target, chosen_edges, "
+                             "components_visited")
       .def_property_readonly("cspace", [](R p) { return cspace_dict(p.result); },
                              "area, faces, arcs, components of the configuration space C")
       .def_property_readonly("timings_s", [](R p) { return p.result.timings_s; }, "Wall seconds per phase, and total")

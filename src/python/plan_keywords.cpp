@@ -151,12 +151,12 @@ const std::vector<PlanKeyword>& plan_keywords() {
       field<&PlannerOptions::start>(
           "start", "known start (x, y) on the boundary of C, metres; None: the map's start, else the planner chooses"),
       field<&PlannerOptions::reference>(
-          "reference", "the paper's literal variant (Floyd-Warshall, union edge by edge): the same plan, slower"),
+          "reference", "the paper's graph, route and literal algorithms (Floyd-Warshall, union edge by edge): the paper's plan, slower"),
       field<&PlannerOptions::min_gain>("min_gain", "m^2 an edge must add to the certainly covered region to be crossed"),
       field<&PlannerOptions::coverage_grid>("coverage_grid", "metres between the sample points that estimate that gain"),
       nested<&PlannerOptions::graph, &GraphSettings::kind>(
           "graph", "segment graph: 'adaptive' (face, corner and landing segments) or 'paper' (Table I layers only)"),
-      {"node_budget", "adaptive graph: at most this many times the layer nodes (1 .. 100)", &store_node_budget,
+      {"node_budget", "adaptive graph: at most this many times the layer nodes, 1 .. 100", &store_node_budget,
        &load_node_budget},
       nested<&PlannerOptions::graph, &GraphSettings::layers>(
           "layers", "segment layers [(length, max_offset), ...], metres (default: Table I)"),

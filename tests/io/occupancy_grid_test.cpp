@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -279,6 +280,104 @@ TEST(GridTrace, RandomGridsTraceToValidPolygons) {
     }
   }
   EXPECT_GT(polygons, 200);
+}
+
+// Grids whose traced boundary used to give invalid or staircase polygons, imported with
+// the default tolerance (one cell): each result is valid, has no obstacle point inside
+// and no more area than its cells.
+void expect_sound_import(const io::OccupancyGrid& g, const io::GridImport& r, const std::string& what) {
+  EXPECT_EQ(validity(r.polygon), "Geometry is valid") << what;
+  EXPECT_EQ(testing::obstacle_points_inside(g, r.polygon, 8), 0u) << what;
+  EXPECT_LE(area(r.polygon), r.report.free_area + 1e-9) << what;
+  EXPECT_GT(area(r.polygon), 0.0) << what;
+}
+
+TEST(GridImport, CellsTouchingOnlyAtACornerGiveAValidPolygon) {
+  const auto g = grid_from_art({
+      "##########",
+      "#........#",
+      "#...#....#",
+      "#....#...#",
+      "#...#.#..#",
+      "#........#",
+      "##########",
+  }, 0.05);
+  for (const double tolerance : {0.0, 0.05})
+    expect_sound_import(g, io::import_grid(g, options(tolerance, 0.02)), "tolerance " + std::to_string(tolerance));
+}
+
+TEST(GridImport, AHoleTouchingTheOuterRingGivesAValidPolygon) {
+  // The obstacle cell at row 2 touches the outer wall's corner cell diagonally only.
+  const auto g = grid_from_art({
+      "##########",
+      "#.........",
+      "#.#.......",
+      "#.........",
+      "#.........",
+      "#.........",
+      "##########",
+  }, 0.05);
+  for (const double tolerance : {0.0, 0.05})
+    expect_sound_import(g, io::import_grid(g, options(tolerance, 0.02)), "tolerance " + std::to_string(tolerance));
+  const auto touching = grid_from_art({
+      "##########",
+      "##.......#",
+      "#.#......#",
+      "#........#",
+      "#.....#..#",
+      "#......#.#",
+      "##########",
+  }, 0.05);
+  for (const double tolerance : {0.0, 0.05})
+    expect_sound_import(touching, io::import_grid(touching, options(tolerance, 0.02)),
+                        "touching, tolerance " + std::to_string(tolerance));
+}
+
+TEST(GridImport, OneCellSpursGiveAValidPolygon) {
+  // An obstacle spur into the room (row 3) and a free spur into the wall (top row).
+  const auto g = grid_from_art({
+      "####.#####",
+      "#........#",
+      "#........#",
+      "#####....#",
+      "#........#",
+      "#........#",
+      "##########",
+  }, 0.05);
+  for (const double tolerance : {0.0, 0.05}) {
+    const io::GridImport r = io::import_grid(g, options(tolerance, 0.02));
+    expect_sound_import(g, r, "tolerance " + std::to_string(tolerance));
+  }
+}
+
+// A wall at 45 degrees is a staircase of 0.05 m faces when traced; straightened with a
+// tolerance of one cell it is one face of its full length (about 1.4 m), and the free area
+// given up is at most a band one cell wide along it.
+TEST(GridImport, ADiagonalWallIsStraightenedIntoOneFace) {
+  std::vector<std::string> art;
+  const int n = 30;
+  for (int r = 0; r < n; ++r) {
+    std::string row(n, '.');
+    for (int c = 0; c < n; ++c)
+      if (r == 0 || c == 0 || r == n - 1 || c == n - 1 || c + r < 21) row[c] = '#';
+    art.push_back(row);
+  }
+  const double cell = 0.05;
+  const auto g = grid_from_art(art, cell);  // one free component: the room below the diagonal
+  const io::GridImport exact = io::import_grid(g, options(0.0, 0.02));
+  const io::GridImport r = io::import_grid(g, options(cell, 0.02));
+  expect_sound_import(g, r, "straightened");
+  EXPECT_GT(exact.report.faces, 30u);  // the staircase
+  EXPECT_LE(r.report.faces, 6u);       // four walls and the diagonal (and perhaps one short joint)
+  EXPECT_EQ(r.report.faces_traced, exact.report.faces_traced);
+  const Ring& ring = r.polygon.outer;
+  double longest_diagonal = 0.0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Vec2 d = ring[(i + 1) % ring.size()] - ring[i];
+    if (std::abs(d.x()) > 0.5 * d.norm() && std::abs(d.y()) > 0.5 * d.norm()) longest_diagonal = std::max(longest_diagonal, d.norm());
+  }
+  EXPECT_GT(longest_diagonal, 0.9 * (21 - 2) * cell * std::sqrt(2.0));
+  EXPECT_GE(area(r.polygon), area(exact.polygon) - cell * 21 * cell * std::sqrt(2.0));
 }
 
 TEST(OccupancyGrid, PlacementRoundTripsAndFindsCells) {

@@ -1,5 +1,6 @@
 // Purpose: test helper: what every real map of maps/real must pass after import:
-// a valid polygon, its area within 2 % of the chosen component's free cells (never more),
+// a valid polygon, its area never more than the chosen component's free cells and within 3 % of
+// their reachable part,
 // no obstacle cell's centre inside, and a plan at theta_max 1 degree that the independent
 // simulator confirms. Prints the figures (areas, vertices, plan) for the record.
 #pragma once

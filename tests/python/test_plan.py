@@ -63,7 +63,8 @@ def test_same_plan_as_the_command(tmp_path, map_path, theta, command_args, keywo
     assert plan.coverage_ratio == expected["coverage_ratio"]
     assert plan.ccr_area == expected["ccr_area"] and plan.free_area == expected["free_area"]
     assert plan.envelope_ratio == expected["envelope_ratio"] and plan.plan_length == expected["plan_length"]
-    assert plan.graph == expected["graph"] and plan.cspace == expected["cspace"]
+    assert plan.graph == expected["graph"] and plan.cspace == expected["cspace"] and plan.route == expected["route"]
+    assert plan.lawnmower_ratio == expected["lawnmower_ratio"] and plan.length_to_99 == expected["length_to_99"]
     assert list(plan.start) == expected["start"]
     assert plan.headings_deg.tolist() == [s["u_deg"] for s in expected["steps"]]
     assert plan.from_segments.tolist() == [s["from"] for s in expected["steps"]]
@@ -83,7 +84,7 @@ def test_plan_fields(square_plan):
     assert distance_to_segment(p.start, p.from_segments[0]) < 1e-9  # the first step leaves from the start
     assert p.graph["nodes"] > 0 and p.graph["edges"] > 0 and p.graph["start_rule"] == p.start_rule
     assert set(p.cspace) == {"area", "faces", "arcs", "components"}
-    assert {"cspace", "graph", "forays", "union", "envelope", "total"} <= set(p.timings_s)
+    assert {"cspace", "graph", "route", "union", "envelope", "total"} <= set(p.timings_s)  # the tour: "route"
     assert set(p.peak_rss_mib) == set(p.timings_s) - {"total"}  # memory at the end of each phase
     # The CCR as rings: polygons of (n, 2) rings whose areas add up to ccr_area.
     area = 0.0
@@ -119,7 +120,7 @@ def test_reference_variant_gives_the_papers_plan(square_plan):
     papers = surecover.plan(square_plan.environment, 1, graph="paper", route="paper", threads=2)
     reference = surecover.plan(square_plan.environment, 1, reference=True, threads=2)
     assert reference.options["reference"] is True
-    assert reference.graph["builder"] == "paper" and reference.graph["router"] == "paper"
+    assert reference.graph["builder"] == "paper" and reference.route["router"] == "paper"
     assert reference.headings_deg.tolist() == papers.headings_deg.tolist()
     assert reference.to_segments.tolist() == papers.to_segments.tolist()
     # Its union (Boost.Geometry, edge by edge) rounds differently: equal to 1e-6 of the map.
@@ -128,7 +129,7 @@ def test_reference_variant_gives_the_papers_plan(square_plan):
 
 def test_the_default_tour_is_shorter_than_the_papers_route(square_plan):
     papers = surecover.plan(square_plan.environment, 1, route="paper", threads=2)
-    assert square_plan.graph["builder"] == "adaptive" and square_plan.graph["router"] == "tour"
+    assert square_plan.graph["builder"] == "adaptive" and square_plan.route["router"] == "tour"
     assert square_plan.coverage_ratio >= papers.coverage_ratio - 0.001
     assert square_plan.plan_length * 5 < papers.plan_length
     assert 0 < square_plan.length_to_90 <= square_plan.length_to_99 <= square_plan.plan_length

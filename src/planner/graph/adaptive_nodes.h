@@ -1,7 +1,7 @@
 // Purpose: the adaptive graph's node placement, one mechanism per function, each measured
-// on its own (docs/GRAPH.md):
+// on its own (docs/PLANNER.md):
 //  - face segments: faces shorter than the smallest layer carry no layer node; they get the
-//    whole face and its halves, quarters, ... down to the shortest segment;
+//    whole face, its halves and its quarters (none shorter than the shortest segment);
 //  - corner segments: where two faces meet at a vertex of C (the robot wedged in a corner
 //    of W), short segments ending at the vertex on both faces: bounces into a corner shrink
 //    the possible states towards it, so these are where the robot relocalises;

@@ -23,8 +23,8 @@ void validate_graph_settings(const GraphSettings& s) {
     if (!(l.length > 0.0) || !(l.max_offset > 0.0) || !std::isfinite(l.length) || !std::isfinite(l.max_offset))
       throw std::invalid_argument("layer length and max offset must be positive");
   const AdaptiveGraphSettings& a = s.adaptive;
-  if (!(a.node_budget >= 1.0) || !std::isfinite(a.node_budget))
-    throw std::invalid_argument("node budget must be a number >= 1 (times the layer nodes)");
+  if (!(a.node_budget >= 1.0 && a.node_budget <= 100.0))
+    throw std::invalid_argument("node budget must be between 1 and 100 (times the layer nodes)");
   if (a.landing_rounds < 0 || a.landing_rounds > 8)
     throw std::invalid_argument("landing rounds must be between 0 and 8");
   if (!(a.min_segment > 0.0) || !std::isfinite(a.min_segment))

@@ -100,6 +100,7 @@ PlanResult plan_coverage(const Environment& environment, const PlannerOptions& o
   const Route route = result.router == RouterKind::kPaper ? route_paper(inputs, options.reference)
                                                           : route_tour(inputs, options.route);
   result.start_node = route.start_node;
+  if (!route.start_rule.empty()) result.start_rule = route.start_rule;
   result.forays = result.router == RouterKind::kPaper ? route.forays : 0;
   result.chosen_edges = result.router == RouterKind::kTour ? static_cast<std::size_t>(route.forays) : 0;
   result.components_visited = route.components.size();

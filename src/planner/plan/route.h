@@ -38,6 +38,7 @@ struct Route {
   std::size_t covered_samples = 0;    // the tracker's covered samples after the route
   std::vector<int> components;        // tour: strongly connected components visited, in order
   double all_pairs_s = 0.0;           // paper reference: seconds of Floyd-Warshall
+  std::string start_rule;             // how the router chose the start, in words ("": the start stage's rule)
 };
 
 }  // namespace surecover

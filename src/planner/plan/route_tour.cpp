@@ -615,23 +615,27 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
     queue.push({(2.0 * rho * measures.length[e] + std::numbers::pi * rho * rho) / sample_area / cost(e), i});
   }
   std::vector<std::size_t> chosen;
-  while (!queue.empty()) {
-    if (settings.coverage_target && tracker.covered_samples() >= target_samples) break;
-    const Item top = queue.top();
-    queue.pop();
-    const std::size_t e = candidates[top.edge];
-    const double next = queue.empty() ? 0.0 : queue.top().score;
-    const auto needed = std::max(tracker.enough(), static_cast<std::size_t>(std::ceil(next * cost(e))));
-    const std::size_t gain = tracker.new_samples(rows[top.edge], needed);
-    if (gain < tracker.enough()) continue;
-    const double score = static_cast<double>(gain) / cost(e);
-    if (gain < needed && score < next) {
-      queue.push({score, top.edge});
-      continue;
+  std::size_t wanted_samples = target_samples;  // raised below when the walk falls short
+  const auto choose = [&] {
+    while (!queue.empty()) {
+      if (settings.coverage_target && tracker.covered_samples() >= wanted_samples) break;
+      const Item top = queue.top();
+      queue.pop();
+      const std::size_t e = candidates[top.edge];
+      const double next = queue.empty() ? 0.0 : queue.top().score;
+      const auto needed = std::max(tracker.enough(), static_cast<std::size_t>(std::ceil(next * cost(e))));
+      const std::size_t gain = tracker.new_samples(rows[top.edge], needed);
+      if (gain < tracker.enough()) continue;
+      const double score = static_cast<double>(gain) / cost(e);
+      if (gain < needed && score < next) {
+        queue.push({score, top.edge});
+        continue;
+      }
+      tracker.add(rows[top.edge]);
+      chosen.push_back(e);
     }
-    tracker.add(rows[top.edge]);
-    chosen.push_back(e);
-  }
+  };
+  choose();
   route.covered_samples = tracker.covered_samples();
 
   // Reverse delete: drop chosen edges, least unique area per metre first, while the samples
@@ -710,6 +714,28 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
   const std::size_t before = chosen.size();
   reverse_delete(chosen, walked.steps);
   if (chosen.size() < before) walked = walk_chain(chosen);
+  // A coverage target is checked on the walk itself (it may cross an interchangeable edge
+  // instead of a chosen one, which covers a little differently): while it falls short,
+  // more edges are chosen, by the same greedy, for the samples missing.
+  if (settings.coverage_target) {
+    const auto walked_samples = [&](const Route& r) {
+      CoverageTracker t = fine_tracker();
+      for (const StepRegion& f : fixed) t.add(f);
+      std::vector<char> seen(g.edges().size(), 0);
+      for (const std::size_t e : r.steps)
+        if (!seen[e]) seen[e] = 1, t.add(in.regions(e));
+      return t.covered_samples();
+    };
+    for (int round = 0; round < 8 && !queue.empty(); ++round) {
+      const std::size_t have = walked_samples(walked);
+      if (have >= target_samples) break;
+      wanted_samples = tracker.covered_samples() + (target_samples - have);
+      const std::size_t chosen_before = chosen.size();
+      choose();
+      if (chosen.size() == chosen_before) break;
+      walked = walk_chain(chosen);
+    }
+  }
 
   // A length budget: the longest prefix of the chosen edges (in the order they were chosen:
   // most useful first) whose walk fits, then the walk cut where the nominal length reaches
@@ -745,6 +771,9 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
   }
 
   route.start_node = walked.start_node;
+  if (!start.state)
+    route.start_rule = "where the tour begins: a node of the first of " + std::to_string(chain.components.size()) +
+                       " strongly connected components chained by one-way edges for the most coverage";
   route.steps = std::move(walked.steps);
   route.forays = static_cast<int>(chosen.size());
   std::vector<char> seen(g.edges().size(), 0);

@@ -1,0 +1,183 @@
+// Purpose: the graph builders (planner/graph/graph_builder.h, adaptive_nodes.h): the
+// adaptive graph keeps the paper's layer nodes and adds face, corner and landing segments
+// within its node budget; on degenerate faces (shorter than every layer, collinear
+// neighbours, a gap exactly 2 rho wide) every edge still lands inside its target; the
+// graph does not depend on the thread count.
+#include "planner/graph/adaptive_nodes.h"
+#include "planner/graph/graph_builder.h"
+#include "planner/plan/conditioned_map.h"
+
+#include "io/map_reader.h"
+#include "support/claimed_plan.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <utility>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace surecover {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+Environment load(const std::string& map) { return io::read_map(testing::repo_path(map)).environment; }
+
+Environment polygon_map(const Ring& outer) {
+  Polygon p;
+  p.outer = outer;
+  return Environment::from_polygon(p);
+}
+
+GraphSettings settings(GraphKind kind) {
+  GraphSettings s;
+  s.kind = kind;
+  return s;
+}
+
+double length_of(const Vec2& a, const Vec2& b) { return (b - a).norm(); }
+
+// Every edge's landing segment lies on its target node's segment (within 1e-9 m), and its
+// heading is finite.
+void expect_edges_land_in_targets(const SegmentGraph& g, const std::string& what) {
+  for (const Edge& e : g.edges()) {
+    const Node& t = g.nodes()[static_cast<std::size_t>(e.target)];
+    const Vec2 d = t.q - t.p;
+    const double len = d.norm();
+    ASSERT_GT(len, 0.0) << what;
+    for (const Vec2& x : {e.p, e.q}) {
+      const double along = (x - t.p).dot(d) / len;
+      EXPECT_GE(along, -1e-9) << what;
+      EXPECT_LE(along, len + 1e-9) << what;
+      EXPECT_NEAR(cross(d / len, x - t.p), 0.0, 1e-9) << what;
+    }
+    EXPECT_TRUE(std::isfinite(e.u)) << what;
+  }
+}
+
+TEST(GraphBuilder, AdaptiveGraphKeepsThePapersNodesAndAddsWithinItsBudget) {
+  const Environment env = load("maps/small/l_shape.yaml");
+  const ConditionedMap map(env, 0.3);
+  GraphReport paper_report, adaptive_report;
+  const SegmentGraph paper = build_graph(map.rays(), settings(GraphKind::kPaper), 2 * kDeg, 2, &paper_report);
+  GraphSettings a = settings(GraphKind::kAdaptive);
+  a.adaptive.min_extra_nodes = 0;  // the budget alone: node_budget x layer nodes
+  const SegmentGraph adaptive = build_graph(map.rays(), a, 2 * kDeg, 2, &adaptive_report);
+  EXPECT_EQ(paper_report.layer_nodes, paper.nodes().size());
+  EXPECT_EQ(paper_report.face_nodes + paper_report.corner_nodes + paper_report.landing_nodes, 0u);
+  EXPECT_EQ(adaptive_report.layer_nodes, paper.nodes().size());
+  EXPECT_GT(adaptive.nodes().size(), paper.nodes().size());
+  EXPECT_LE(static_cast<double>(adaptive.nodes().size()), a.adaptive.node_budget * paper.nodes().size());
+  EXPECT_EQ(adaptive_report.layer_nodes + adaptive_report.face_nodes + adaptive_report.corner_nodes +
+                adaptive_report.landing_nodes,
+            adaptive.nodes().size());
+  // Every layer node is in the adaptive graph, unchanged.
+  std::vector<std::pair<std::array<double, 4>, int>> have;
+  for (const Node& n : adaptive.nodes()) have.push_back({{n.p.x(), n.p.y(), n.q.x(), n.q.y()}, n.face});
+  std::sort(have.begin(), have.end());
+  for (const Node& n : paper.nodes())
+    EXPECT_TRUE(std::binary_search(have.begin(), have.end(), std::pair{std::array{n.p.x(), n.p.y(), n.q.x(), n.q.y()}, n.face}))
+        << n.p.transpose() << " - " << n.q.transpose();
+  EXPECT_GT(adaptive.edges().size(), paper.edges().size());
+  expect_edges_land_in_targets(adaptive, "l_shape adaptive");
+  // A smaller budget gives fewer nodes.
+  a.adaptive.node_budget = 1.5;
+  const SegmentGraph smaller = build_graph(map.rays(), a, 2 * kDeg, 2);
+  EXPECT_LT(smaller.nodes().size(), adaptive.nodes().size());
+  EXPECT_LE(static_cast<double>(smaller.nodes().size()), 1.5 * paper.nodes().size());
+}
+
+TEST(GraphBuilder, FacesShorterThanEveryLayerGetSegments) {
+  // A room with a 0.2 m notch: C's faces along the notch's mouth are shorter than the
+  // smallest layer (0.25 m), so the paper graph has no node on them.
+  const Environment env = polygon_map({{0, 0}, {4, 0}, {4, 4}, {2.1, 4}, {2.1, 3.8}, {1.9, 3.8}, {1.9, 4}, {0, 4}});
+  const ConditionedMap map(env, 0.3);
+  const ConfigurationSpace& cs = map.cspace();
+  double shortest = 1e9;
+  for (const Face& f : cs.faces()) shortest = std::min(shortest, f.length());
+  ASSERT_LT(shortest, 0.25);
+  const std::vector<Node> nodes = face_segments(cs, 0.25, 0.02);
+  ASSERT_FALSE(nodes.empty());
+  for (const Node& n : nodes) {
+    const Face& f = cs.faces()[static_cast<std::size_t>(n.face)];
+    EXPECT_LT(f.length(), 0.25);
+    EXPECT_LE(length_of(n.p, n.q), f.length() + 1e-12);
+    EXPECT_GE(length_of(n.p, n.q), 0.02 - 1e-12);
+    EXPECT_NEAR(cross(f.unit(), n.p - f.a), 0.0, 1e-9);
+    EXPECT_NEAR(cross(f.unit(), n.q - f.a), 0.0, 1e-9);
+  }
+  GraphReport report;
+  const SegmentGraph g = build_graph(map.rays(), settings(GraphKind::kAdaptive), 1 * kDeg, 2, &report);
+  EXPECT_GT(report.face_nodes, 0u);
+  expect_edges_land_in_targets(g, "notch");
+}
+
+TEST(GraphBuilder, CornerSegmentsEndAtTheCorner) {
+  const Environment env = load("maps/small/square.yaml");
+  const ConditionedMap map(env, 0.3);
+  const std::vector<Node> corners = corner_segments(map.cspace(), 0.02);
+  ASSERT_FALSE(corners.empty());
+  // Every corner segment has one end at a vertex of C (the square's C is a 3.4 m square
+  // with corners at 0.3 and 3.7).
+  for (const Node& n : corners) {
+    const auto at_corner = [](const Vec2& x) {
+      const auto near = [](double v) { return std::abs(v - 0.3) < 1e-9 || std::abs(v - 3.7) < 1e-9; };
+      return near(x.x()) && near(x.y());
+    };
+    EXPECT_TRUE(at_corner(n.p) || at_corner(n.q)) << n.p.transpose() << " - " << n.q.transpose();
+  }
+}
+
+TEST(GraphBuilder, DegenerateMapsGiveEdgesInsideTheirTargets) {
+  for (const char* m : {"maps/small/collinear.yaml", "maps/small/tiny_faces.yaml", "maps/small/hole_touching_wall.yaml",
+                        "maps/small/narrow_passage.yaml", "maps/small/two_rooms_door.yaml"}) {
+    const Environment env = load(m);
+    const ConditionedMap map(env, 0.3);
+    const SegmentGraph g = build_graph(map.rays(), settings(GraphKind::kAdaptive), 1.5 * kDeg, 2);
+    EXPECT_FALSE(g.nodes().empty()) << m;
+    expect_edges_land_in_targets(g, m);
+  }
+  // A gap exactly 2 rho wide: C pinches to a point between the two rooms.
+  const double rho = 0.3;
+  const Environment pinch = polygon_map({{0, 0}, {3, 0}, {3, 1.2}, {3.2, 1.2}, {3.2, 0}, {6.2, 0}, {6.2, 3}, {3.2, 3},
+                                         {3.2, 1.2 + 2 * rho}, {3, 1.2 + 2 * rho}, {3, 3}, {0, 3}});
+  const ConditionedMap map(pinch, rho);
+  const SegmentGraph g = build_graph(map.rays(), settings(GraphKind::kAdaptive), 1 * kDeg, 2);
+  EXPECT_FALSE(g.nodes().empty());
+  expect_edges_land_in_targets(g, "gap of 2 rho");
+}
+
+TEST(GraphBuilder, TheGraphDoesNotDependOnTheThreadCount) {
+  const Environment env = load("maps/small/room_with_hole.yaml");
+  const ConditionedMap map(env, 0.3);
+  const SegmentGraph one = build_graph(map.rays(), settings(GraphKind::kAdaptive), 1.5 * kDeg, 1);
+  for (const int threads : {2, 4}) {
+    const SegmentGraph other = build_graph(map.rays(), settings(GraphKind::kAdaptive), 1.5 * kDeg, threads);
+    ASSERT_EQ(one.nodes().size(), other.nodes().size());
+    ASSERT_EQ(one.edges().size(), other.edges().size());
+    for (std::size_t i = 0; i < one.edges().size(); ++i) {
+      EXPECT_EQ(one.edges()[i].target, other.edges()[i].target);
+      EXPECT_EQ(one.edges()[i].u, other.edges()[i].u);
+    }
+  }
+}
+
+TEST(GraphBuilder, BadSettingsAreRefused) {
+  GraphSettings s;
+  s.adaptive.node_budget = 0.5;
+  EXPECT_THROW(validate_graph_settings(s), std::invalid_argument);
+  s.adaptive.node_budget = 101;
+  EXPECT_THROW(validate_graph_settings(s), std::invalid_argument);
+  s = GraphSettings{};
+  s.layers.clear();
+  EXPECT_THROW(validate_graph_settings(s), std::invalid_argument);
+  EXPECT_EQ(parse_graph_kind("paper"), GraphKind::kPaper);
+  EXPECT_EQ(parse_graph_kind("adaptive"), GraphKind::kAdaptive);
+  EXPECT_THROW(parse_graph_kind("table"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace surecover

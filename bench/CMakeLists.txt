@@ -30,3 +30,9 @@ surecover_common_options(scaling_plot)
 add_executable(graph_scaling graph_scaling.cpp)
 target_link_libraries(graph_scaling PRIVATE surecover_io surecover_planner)
 surecover_common_options(graph_scaling)
+
+# graph_study: the adaptive graph's mechanisms one by one and coverage and planning time
+# against the node budget, CSV and charts (docs/PLANNER.md, "Measurements").
+add_executable(graph_study graph_study.cpp)
+target_link_libraries(graph_study PRIVATE surecover_io surecover_planner surecover_render)
+surecover_common_options(graph_study)

@@ -155,9 +155,10 @@ std::optional<InsideSimplification> assemble(const bgx::Polygon& input, const bg
     simplified.inners().push_back(placed(simplify_ring(hole, tolerance, true, straighten)));
 
   // Usually the rings fit together and lie inside the input (checked: covered_by is far
-  // cheaper than an intersection). Otherwise a chord crossed another ring or a grown hole
+  // cheaper than an intersection; placing can move a vertex on an input ring a rounding
+  // off it, which `inside` allows). Otherwise a chord crossed another ring or a grown hole
   // overlaps its neighbours: rebuild with set operations and clip to the input.
-  if (bg::is_valid(simplified) && bg::covered_by(simplified, exact)) {
+  if (bg::is_valid(simplified) && inside(simplified, exact)) {
     result.polygon = bgx::from_boost(simplified);
     result.area_removed = std::max(0.0, exact_area - bg::area(simplified));
     return result;
@@ -195,12 +196,26 @@ std::optional<InsideSimplification> assemble(const bgx::Polygon& input, const bg
 
 InsideSimplification simplify_inside(const Polygon& polygon, double tolerance,
                                      const std::function<Vec2(const Vec2&)>& place) {
+  const bgx::Polygon input = bgx::to_boost(polygon);
+  // A placement that mirrors (grid rows counted downwards, world y upwards) turns every
+  // ring's orientation: placed rings are reversed then, so that they stay valid as placed.
+  const auto mirrors = [&] {
+    const Ring& outer = polygon.outer;
+    double before = 0.0, after = 0.0;
+    for (std::size_t i = 0; i < outer.size(); ++i) {
+      const Vec2& a = outer[i];
+      const Vec2& b = outer[(i + 1) % outer.size()];
+      before += cross(a, b);
+      after += cross(place(a), place(b));
+    }
+    return before * after < 0.0;
+  }();
   const auto placed = [&](const bgx::Ring& ring) {
     bgx::Ring out;
     for (const bgx::Point& p : ring) out.push_back(bgx::to_point(place(bgx::to_vec(p))));
+    if (mirrors) std::reverse(out.begin(), out.end());
     return out;
   };
-  const bgx::Polygon input = bgx::to_boost(polygon);
   bgx::Polygon exact;
   exact.outer() = placed(input.outer());
   for (const bgx::Ring& hole : input.inners()) exact.inners().push_back(placed(hole));

@@ -96,6 +96,20 @@ Ring straighten_ring(const Ring& ring, double tolerance) {
     fits.push_back(*best);
     first = last;
   }
+  // A greedy run can stop short of a wall's end and its successor go on along the same
+  // line: neighbours that fit one strip together are merged, so that a wall is one face.
+  for (bool merged = true; merged && fits.size() > 3;) {
+    merged = false;
+    for (std::size_t k = 0; k + 1 < fits.size() && fits.size() > 3; ++k) {
+      const std::size_t to = k + 2 < fits.size() ? ends[k + 2] : n;
+      const std::optional<Fit> f = fit(ring, start + ends[k], start + to, tolerance);
+      if (!f || f->width > tolerance) continue;
+      fits[k] = *f;
+      fits.erase(fits.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+      ends.erase(ends.begin() + static_cast<std::ptrdiff_t>(k) + 1);
+      merged = true;
+    }
+  }
   if (fits.size() < 3 || fits.size() >= n) return ring;  // nothing to gain, or no ring left
   // Each line's end is where it meets the next (near the vertex they share), else both
   // projections of that vertex.

@@ -303,7 +303,7 @@ TEST(GridImport, CellsTouchingOnlyAtACornerGiveAValidPolygon) {
       "##########",
   }, 0.05);
   for (const double tolerance : {0.0, 0.05})
-    expect_sound_import(g, io::import_grid(g, options(tolerance, 0.02)), "tolerance " + std::to_string(tolerance));
+    expect_sound_import(g, io::import_grid(g, options(tolerance, 0.06)), "tolerance " + std::to_string(tolerance));
 }
 
 TEST(GridImport, AHoleTouchingTheOuterRingGivesAValidPolygon) {
@@ -318,7 +318,7 @@ TEST(GridImport, AHoleTouchingTheOuterRingGivesAValidPolygon) {
       "##########",
   }, 0.05);
   for (const double tolerance : {0.0, 0.05})
-    expect_sound_import(g, io::import_grid(g, options(tolerance, 0.02)), "tolerance " + std::to_string(tolerance));
+    expect_sound_import(g, io::import_grid(g, options(tolerance, 0.06)), "tolerance " + std::to_string(tolerance));
   const auto touching = grid_from_art({
       "##########",
       "##.......#",
@@ -329,7 +329,7 @@ TEST(GridImport, AHoleTouchingTheOuterRingGivesAValidPolygon) {
       "##########",
   }, 0.05);
   for (const double tolerance : {0.0, 0.05})
-    expect_sound_import(touching, io::import_grid(touching, options(tolerance, 0.02)),
+    expect_sound_import(touching, io::import_grid(touching, options(tolerance, 0.06)),
                         "touching, tolerance " + std::to_string(tolerance));
 }
 
@@ -345,7 +345,7 @@ TEST(GridImport, OneCellSpursGiveAValidPolygon) {
       "##########",
   }, 0.05);
   for (const double tolerance : {0.0, 0.05}) {
-    const io::GridImport r = io::import_grid(g, options(tolerance, 0.02));
+    const io::GridImport r = io::import_grid(g, options(tolerance, 0.06));
     expect_sound_import(g, r, "tolerance " + std::to_string(tolerance));
   }
 }
@@ -364,8 +364,9 @@ TEST(GridImport, ADiagonalWallIsStraightenedIntoOneFace) {
   }
   const double cell = 0.05;
   const auto g = grid_from_art(art, cell);  // one free component: the room below the diagonal
-  const io::GridImport exact = io::import_grid(g, options(0.0, 0.02));
-  const io::GridImport r = io::import_grid(g, options(cell, 0.02));
+  // No robot radius: no reachable-region cut, whose arcs at the room's corners would add faces.
+  const io::GridImport exact = io::import_grid(g, options(0.0, 0.0));
+  const io::GridImport r = io::import_grid(g, options(cell, 0.0));
   expect_sound_import(g, r, "straightened");
   EXPECT_GT(exact.report.faces, 30u);  // the staircase
   EXPECT_LE(r.report.faces, 6u);       // four walls and the diagonal (and perhaps one short joint)

@@ -59,7 +59,9 @@ TEST(AnimateRun, Mp4HasTheFramesOfTheSettingsAndEndsOnTheCcr) {
   EXPECT_DOUBLE_EQ(r.duration_s, 3.0);
   EXPECT_EQ(r.codec, "H.264 (libx264)");
   EXPECT_EQ(r.bytes, fs::file_size(dir / "clip.mp4"));
-  EXPECT_GT(r.largest_block, 100u) << "8,428 steps in 36 frames: blocks of steps";
+  // More steps than frames: frames advance by blocks of steps, together all of them.
+  ASSERT_GT(r.steps, 2 * r.frames);
+  EXPECT_GE(r.largest_block, r.steps / r.frames) << r.steps << " steps in " << r.frames << " frames: blocks of steps";
   const testing::DecodedVideo video = testing::decode_mp4(dir / "clip.mp4");
   EXPECT_EQ(video.codec, "h264");
   EXPECT_EQ(video.width, r.width);

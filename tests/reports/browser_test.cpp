@@ -22,7 +22,7 @@ TEST(Browser, HeadlessChromiumRendersThePageWithoutConsoleErrors) {
   const TempDir scratch;
   const fs::path shot = scratch / "shot.png";
   const fs::path log = scratch / "chromium.log";
-  ASSERT_EQ(run_chromium(scratch, "--hide-scrollbars --window-size=1280,2400 --screenshot='" + shot.string() + "' 'file://" +
+  ASSERT_EQ(run_chromium(scratch, "--hide-scrollbars --window-size=1280,3600 --screenshot='" + shot.string() + "' 'file://" +
                                   page.string() + "' > /dev/null", log), 0)
       << slurp(log);
   // Chromium logs every console message of the page (console.log, errors, uncaught
@@ -33,7 +33,7 @@ TEST(Browser, HeadlessChromiumRendersThePageWithoutConsoleErrors) {
 
   const Image img = read_png_rgba(shot);
   ASSERT_EQ(img.width, 1280);
-  ASSERT_EQ(img.height, 2400);
+  ASSERT_EQ(img.height, 3600);  // tall enough for the first heat maps below the tables
   // Not blank: a good share of non-white pixels (text, tables, figures), and colours of
   // the viridis heat maps (saturated pixels), which only the inlined figures bring.
   std::size_t ink = 0, coloured = 0;

@@ -334,7 +334,14 @@ class ComponentWalker {
     }
     Balanced b = balance(entry, exit, required);
     // Pieces the balancing left apart: shortest paths from the start's piece to the nearest
-    // other piece become required too, then the whole is balanced again.
+    // other piece become required too, then the whole is balanced again. Balancing again
+    // may pick other alternatives and so split the arcs anew: after a few rounds every
+    // required arc keeps the alternative it has, and the last joins need no new balance.
+    for (int round = 0; round < 4 && join_pieces(b, required); ++round) {
+      if (round == 3)
+        for (std::size_t k = 0; k < required.size(); ++k) required[k].alternatives = {b.chosen[k]};
+      b = balance(entry, exit, required);
+    }
     if (join_pieces(b, required)) b = balance(entry, exit, required);
     result.start = nodes_[static_cast<std::size_t>(b.start)];
     result.edges = euler_walk(b);

@@ -2,7 +2,7 @@
 // one (docs/PLANNER.md, "Measurements"). For each map at one error bound it plans with the
 // tour router on: the paper graph; the layers plus face segments; plus corner segments;
 // plus one, then two rounds of landing segments (the default), each within the default
-// budget; then the default mechanisms at node budgets 1, 1.5, 2, 3, 5 and 8 (no minimum of
+// budget; then the default mechanisms at node budgets 1, 1.5, 2, 3 and 5 (no minimum of
 // extra nodes). Writes OUT_STEM.csv (one row per plan) and, from the budget rows, two charts
 // with our own chart code: coverage ratio against nodes (OUT_STEM_coverage.{svg,png}) and
 // planning time against nodes (OUT_STEM_time.{svg,png}).
@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
     };
     for (const Variant& v : mechanism_variants()) plan(v.name, v.graph);
     render::ChartSeries cov{name, {}, false}, sec{name, {}, false};
-    for (const double budget : {1.0, 1.5, 2.0, 3.0, 5.0, 8.0}) {
+    for (const double budget : {1.0, 1.5, 2.0, 3.0, 5.0}) {
       GraphSettings g;
       g.adaptive.node_budget = budget;
       g.adaptive.min_extra_nodes = 0;

@@ -74,6 +74,10 @@ void expect_bad_input(const Outcome& r, const std::string& prefix, const std::ve
   EXPECT_TRUE(r.out.empty()) << "stdout: " << r.out;
 }
 
+// The kill-and-resume tests run many batches: the paper's graph and route plan these maps
+// in a fraction of the default's time, and resuming does not depend on the planner.
+const std::string kPapersPlanner = "graph: paper\nroute: paper\n";
+
 std::string config_text(const std::string& name, const std::vector<std::pair<std::string, std::string>>& environments,
                         const std::string& thetas) {
   std::string text = "name: " + name + "\ntheta_max_deg: " + thetas + "\nenvironments:\n";
@@ -495,7 +499,8 @@ TEST_F(BatchCommand, MergeOfDifferentConfigsIsRefused) {
 
 TEST_F(BatchCommand, KilledAtRandomMomentsResumesToTheUninterruptedResult) {
   const fs::path config =
-      dir_.write("sweep.yaml", config_text("moments", {{"square", kSquare}, {"l_shape", kLShape}}, "[2.0, 3.0, 4.0]"));
+      dir_.write("sweep.yaml", config_text("moments", {{"square", kSquare}, {"l_shape", kLShape}}, "[2.0, 3.0, 4.0]") +
+                                   kPapersPlanner);
   const fs::path whole = dir_ / "whole";
   const auto t0 = std::chrono::steady_clock::now();
   Outcome r = surecover({"batch", config.string(), "--out", whole.string(), "--jobs", "2"});
@@ -537,7 +542,7 @@ TEST_F(BatchCommand, KilledBatchResumesToTheUninterruptedResult) {
   const std::string rooms = repo_path("maps/small/room_with_hole.yaml");
   const std::string doors = repo_path("maps/small/two_rooms_door.yaml");
   const fs::path config = dir_.write(
-      "sweep.yaml", "name: crash\ntheta_max_deg: [1.5, 2.0, 2.5, 3.0]\nenvironments:\n"
+      "sweep.yaml", kPapersPlanner + "name: crash\ntheta_max_deg: [1.5, 2.0, 2.5, 3.0]\nenvironments:\n"
                     "  - { name: room, map: \"" + rooms + "\" }\n"
                     "  - { name: doors, map: \"" + doors + "\", theta_max_deg: [1.0, 1.5, 2.0, 2.5] }\n");
   const fs::path whole = dir_ / "whole";

@@ -1,6 +1,8 @@
 // Purpose: per-sample region counts over W.
 #include "planner/coverage/coverage_counts.h"
 
+#include "planner/coverage/coverage_grid.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -16,11 +18,7 @@ CoverageCounts::CoverageCounts(const Environment& w, double spacing) : origin_(w
   std::vector<double> crossings;
   for (long r = 0; r < rows_; ++r) {
     const double y = origin_.y() + (static_cast<double>(r) + 0.5) * spacing_;
-    crossings.clear();
-    for (const WallEdge& e : w.edges())
-      if ((e.a.y() > y) != (e.b.y() > y))
-        crossings.push_back(e.a.x() + (y - e.a.y()) / (e.b.y() - e.a.y()) * (e.b.x() - e.a.x()));
-    std::sort(crossings.begin(), crossings.end());
+    row_crossings(w, y, crossings);
     std::size_t k = 0;
     for (long c = 0; c < cols_; ++c) {
       const double x = origin_.x() + (static_cast<double>(c) + 0.5) * spacing_;

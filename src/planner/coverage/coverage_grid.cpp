@@ -38,6 +38,14 @@ CoverageGrid::CoverageGrid(const Vec2& lo, const Vec2& hi, double spacing)
   full_.assign(static_cast<std::size_t>(words_per_row_ * ((rows_ + kBandRows - 1) / kBandRows)), 0);
 }
 
+void row_crossings(const Environment& w, double y, std::vector<double>& crossings) {
+  crossings.clear();
+  for (const WallEdge& e : w.edges())
+    if ((e.a.y() > y) != (e.b.y() > y))
+      crossings.push_back(e.a.x() + (y - e.a.y()) / (e.b.y() - e.a.y()) * (e.b.x() - e.a.x()));
+  std::sort(crossings.begin(), crossings.end());
+}
+
 CoverageGrid::CoverageGrid(const Environment& w, double spacing)
     : CoverageGrid(w.min_corner(), w.max_corner(), spacing) {
   // Row by row, even-odd: a sample is inside W when an odd number of W's edges cross the
@@ -45,11 +53,7 @@ CoverageGrid::CoverageGrid(const Environment& w, double spacing)
   std::vector<double> crossings;
   for (long r = 0; r < rows_; ++r) {
     const double y = origin_.y() + (static_cast<double>(r) + 0.5) * spacing_;
-    crossings.clear();
-    for (const WallEdge& e : w.edges())
-      if ((e.a.y() > y) != (e.b.y() > y))
-        crossings.push_back(e.a.x() + (y - e.a.y()) / (e.b.y() - e.a.y()) * (e.b.x() - e.a.x()));
-    std::sort(crossings.begin(), crossings.end());
+    row_crossings(w, y, crossings);
     std::uint64_t* row = outside_.data() + r * words_per_row_;
     std::size_t k = 0;  // crossings left of the current sample
     for (long c = 0; c < cols_; ++c) {
@@ -212,30 +216,8 @@ void CoverageGrid::mark(const SampleRows& rows) {
   if (band >= 0) update_band();
 }
 
-void CoverageGrid::mark(const StepRegion& region) {
-  long band = -1, w_lo = 0, w_hi = -1;  // words touched in the current band
-  const auto update_band = [&] {
-    for (long w = w_lo; w <= w_hi; ++w) update_full(band, w);
-  };
-  for_each_row(region, false, [&](long r, long c0, long c1) {
-    std::uint64_t* row = bits_.data() + r * words_per_row_;
-    for (long w = c0 / 64; w <= c1 / 64; ++w) {
-      const std::uint64_t mask = word_mask(w, c0, c1);
-      covered_ += static_cast<std::size_t>(std::popcount(~row[w] & mask));
-      store(row[w], row[w] | mask);
-    }
-    if (r / kBandRows != band) {
-      if (band >= 0) update_band();
-      band = r / kBandRows;
-      w_lo = c0 / 64;
-      w_hi = c1 / 64;
-    } else {
-      w_lo = std::min(w_lo, c0 / 64);
-      w_hi = std::max(w_hi, c1 / 64);
-    }
-    return true;
-  });
-  if (band >= 0) update_band();
-}
+// The region's rows first, then marked as rows: one marking loop for both (the rows cost
+// a few hundred bytes per region).
+void CoverageGrid::mark(const StepRegion& region) { mark(rows_of(region)); }
 
 }  // namespace surecover

@@ -11,6 +11,11 @@
 
 namespace surecover {
 
+// The x of every crossing of W's edges with the horizontal line at y (metres), sorted:
+// a point of the line is in W when an odd number of them lie left of it (every ring alike,
+// so the holes are outside).
+void row_crossings(const Environment& w, double y, std::vector<double>& crossings);
+
 class CoverageGrid {
  public:
   // Sample points at the centres of square cells of side `spacing` metres over [lo, hi].

@@ -11,6 +11,7 @@
 #include <boost/geometry/algorithms/correct.hpp>
 #include <boost/geometry/algorithms/covered_by.hpp>
 #include <boost/geometry/algorithms/difference.hpp>
+#include <boost/geometry/algorithms/envelope.hpp>
 #include <boost/geometry/algorithms/intersection.hpp>
 #include <boost/geometry/algorithms/is_valid.hpp>
 #include <boost/geometry/algorithms/simplify.hpp>
@@ -111,13 +112,21 @@ bgx::Ring simplify_ring(const bgx::Ring& ring, double tolerance, bool hole, bool
   return ring;
 }
 
-// Whether `p` lies in `q`, up to rounding: covered_by, or a difference of at most 1e-9 of
-// q's area.
+// Whether `p` lies in `q`, up to rounding: covered_by, or a difference of at most
+// (1e-6 x q's extent)^2. Rounding leaves slivers far thinner; a corner of q's walls (right
+// angles and staircases on grids) cut that little is at most 1e-6 x the extent deep, which
+// the planner's regions keep clear of (kRegionMarginPerSize, planner/plan/planner.h), so
+// W never claims more than rounding beyond the traced free space.
 bool inside(const bgx::Polygon& p, const bgx::Polygon& q) {
   if (bg::covered_by(p, q)) return true;
   bgx::MultiPolygon outside;
   bg::difference(p, q, outside);
-  return bg::area(outside) <= 1e-9 * bg::area(q);
+  bgx::Box box;
+  bg::envelope(q, box);
+  const double extent = std::max(box.max_corner().get<0>() - box.min_corner().get<0>(),
+                                 box.max_corner().get<1>() - box.min_corner().get<1>());
+  const double margin = 1e-6 * extent;
+  return bg::area(outside) <= margin * margin;
 }
 
 // The largest piece of `m` (m not empty).

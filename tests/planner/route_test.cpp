@@ -5,7 +5,10 @@
 #include "planner/plan/planner.h"
 
 #include "io/map_reader.h"
+#include "planner/geometry/boost_geometry.h"
 #include "support/claimed_plan.h"
+
+#include <boost/geometry/algorithms/covered_by.hpp>
 
 #include <gtest/gtest.h>
 
@@ -130,20 +133,9 @@ TEST(TourRouter, TheSamePlanOnOneTwoAndFourThreads) {
   }
 }
 
-// Whether x lies in the multipolygon (even-odd over all its rings).
+// Whether x lies in the multipolygon (Boost.Geometry's covered_by).
 bool inside(const MultiPolygon& m, const Vec2& x) {
-  bool in = false;
-  const auto ring = [&](const Ring& r) {
-    for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++)
-      if ((r[i].y() > x.y()) != (r[j].y() > x.y()) &&
-          x.x() < (r[j].x() - r[i].x()) * (x.y() - r[i].y()) / (r[j].y() - r[i].y()) + r[i].x())
-        in = !in;
-  };
-  for (const Polygon& p : m) {
-    ring(p.outer);
-    for (const Ring& h : p.holes) ring(h);
-  }
-  return in;
+  return boost::geometry::covered_by(bgx::to_point(x), bgx::to_boost(m));
 }
 
 // Two 3 x 3 m rooms joined by a door 1.2 m wide (0.6 m of C across): the plan certainly

@@ -1,7 +1,8 @@
 // Purpose: the routers (planner/plan/route.h) through plan_coverage: the tour chains each
 // step from the image of the previous one, is far shorter than Algorithm 1's route over
 // the same graph and covers as much within its tolerance, keeps its budgets exactly, and
-// gives the same plan on 1, 2 and 4 threads; a door between two rooms is passed.
+// gives the same plan on 1, 2 and 4 threads; a door between two rooms is passed; a start
+// among components of one node still moves.
 #include "planner/plan/planner.h"
 
 #include "io/map_reader.h"
@@ -57,7 +58,7 @@ TEST(TourRouter, EachStepLeavesFromASegmentHoldingThePreviousImage) {
 
 TEST(TourRouter, ShorterThanAlgorithmOneAndCoversAsMuch) {
   for (const auto& [map, theta] : {std::pair{"maps/small/square.yaml", 1.0}, std::pair{"maps/small/l_shape.yaml", 2.0},
-                                   std::pair{"maps/small/two_rooms_door.yaml", 1.5}}) {
+                                   std::pair{"maps/small/two_rooms_door.yaml", 1.5}, std::pair{"maps/small/room_with_hole.yaml", 2.0}}) {
     const Environment env = load(map);
     const PlanResult paper = plan_coverage(env, options_at(theta, RouterKind::kPaper));
     const PlanResult tour = plan_coverage(env, options_at(theta, RouterKind::kTour));
@@ -66,10 +67,10 @@ TEST(TourRouter, ShorterThanAlgorithmOneAndCoversAsMuch) {
     EXPECT_EQ(tour.router, RouterKind::kTour);
     EXPECT_EQ(paper.nodes, tour.nodes);  // the same graph
     // The tour may give up coverage_tolerance (0.001) of the ratio; leaving the start's
-    // component may give it more.
-    // Measured: l_shape at 2 degrees 0.00117 below (reverse delete spends half the tolerance
-    // on the grid; crossing an interchangeable edge instead of a chosen one costs the rest).
-    EXPECT_GE(tour.coverage_ratio, paper.coverage_ratio - 0.002);
+    // component may give it more. (Before the tolerance was held on the walk itself,
+    // dropping the edges a walk's deadheads covered lost more: room_with_hole at 2 degrees
+    // 0.0017 below, l_shape at 2 degrees 0.0012.)
+    EXPECT_GE(tour.coverage_ratio, paper.coverage_ratio - PlannerOptions{}.route.coverage_tolerance);
     EXPECT_LT(tour.plan_length * 5, paper.plan_length);
     EXPECT_GT(tour.lawnmower_ratio, 1.0);  // no plan beats a lawnmower over its own CCR
     EXPECT_NEAR(tour.lawnmower_ratio, tour.plan_length / (tour.ccr_area / (2 * 0.3)), 1e-9 * tour.lawnmower_ratio);
@@ -152,6 +153,24 @@ TEST(TourRouter, ADoorBetweenTwoRoomsIsPassed) {
     }
   EXPECT_GT(left, samples / 2);
   EXPECT_GT(right, samples / 2) << "the door is not passed: " << right << " of " << samples << " points";
+  sim::ValidationOptions v;
+  v.random_trials = 10;
+  v.region_points = 300;
+  EXPECT_EQ(sim::validate_plan(testing::claimed_plan(map.environment, options, r), v).violation_count, 0);
+}
+
+TEST(TourRouter, AStartWhoseComponentsAreSingleNodesStillMoves) {
+  // The depot at 3 degrees from configs/real-maps.yaml's start: every node holding the
+  // start is a strongly connected component of one node, and no component the start
+  // reaches has an edge inside it. Before the chain fell back on its one-way edges' own
+  // regions, the plan had no step at all.
+  const io::MapFile map = io::read_map(testing::repo_path("maps/real/ros/nav2_depot/depot.yaml"));
+  PlannerOptions options = options_at(3.0, RouterKind::kTour);
+  options.start = Vec2(7.56459002270974, 7.0200000000000005);
+  const PlanResult r = plan_coverage(map.environment, options);
+  EXPECT_EQ(r.start_component_nodes, 1u);
+  ASSERT_FALSE(r.steps.empty());
+  EXPECT_GT(r.coverage_ratio, 0.0);
   sim::ValidationOptions v;
   v.random_trials = 10;
   v.region_points = 300;

@@ -29,6 +29,10 @@ constexpr double kChainSpacing = 0.05;
 // Edges from one source to one face whose headings differ by at most this share of
 // theta_max sweep the same band but for slivers: one stands for all when choosing.
 constexpr double kSameSweep = 0.125;
+// ... of at most this theta_max (radians): at larger errors the slivers grow (10 m from the
+// source, 0.125 x 3.5 degrees apart is 7.6 cm), and simple at 3.5 degrees covered 0.0028
+// of W less than Algorithm 1 (0.0007 with this cap).
+constexpr double kSameSweepCap = std::numbers::pi / 180.0;
 // Edges from each node the deadheading may use (the cheapest; every relaxation too): shortest
 // paths hardly need more, and the flows get much smaller.
 constexpr std::size_t kTravelArcs = 12;
@@ -212,11 +216,14 @@ struct Chain {
   std::vector<std::size_t> transitions;  // route-graph arcs: from components[k] to components[k + 1]
 };
 
-// Longest path in the DAG of components from `start` (or from the best component when
-// start < 0), weighted by each component's coverable area (the union of its edges'
-// regions on a coarse grid; overlaps between components are not subtracted).
+// Longest path in the DAG of components from the best of `starts` (or from the best
+// component when `starts` is empty), weighted by each component's coverable area (the
+// union of its edges' regions on a coarse grid; overlaps between components are not
+// subtracted). When no component a given start reaches has any, by the one-way edges' own
+// regions: crossing them covers too, and at a cramped start at a large error (every
+// component reached a single node) they are all a plan has.
 Chain choose_chain(const RouteInputs& in, const RouteGraph& route, const ComponentLists& lists,
-                   const std::vector<char>& representative, int start) {
+                   const std::vector<char>& representative, const std::vector<int>& starts) {
   const SegmentGraph& g = in.graph;
   const auto n = static_cast<std::size_t>(route.components);
   std::vector<double> area(n, 0.0);
@@ -258,10 +265,42 @@ Chain choose_chain(const RouteInputs& in, const RouteGraph& route, const Compone
     }
   }
   Chain chain;
-  int c = start;
-  if (c < 0)
+  int c = -1;
+  if (starts.empty()) {
     for (std::size_t k = 0; k < n; ++k)
       if (c < 0 || best[k] > best[static_cast<std::size_t>(c)]) c = static_cast<int>(k);
+  } else {
+    for (const int k : starts)
+      if (c < 0 || best[static_cast<std::size_t>(k)] > best[static_cast<std::size_t>(c)]) c = k;
+  }
+  if (c >= 0 && best[static_cast<std::size_t>(c)] <= 0.0 && !starts.empty()) {
+    // No component the start reaches has area: the longest chain by its one-way edges' own
+    // regions (samples on the same grid) instead, over the components the start reaches.
+    std::vector<char> reached(n, 0);
+    for (const int k : starts) reached[static_cast<std::size_t>(k)] = 1;
+    std::vector<double> worth(n, 0.0);
+    for (std::size_t k = 0; k < n; ++k)  // topological order: every predecessor first
+      if (reached[k])
+        for (const std::size_t a : out[k]) reached[static_cast<std::size_t>(route.component[static_cast<std::size_t>(route.arcs[a].head)])] = 1;
+    for (std::size_t k = n; k-- > 0;) {
+      if (!reached[k]) continue;
+      next[k] = -1;
+      for (const std::size_t a : out[k]) {
+        const auto d = static_cast<std::size_t>(route.component[static_cast<std::size_t>(route.arcs[a].head)]);
+        const CoverageGrid::SampleRows rows = grid.rows_of(in.regions(a));
+        double own = 0.0;
+        for (std::size_t r = 0; r < rows.c0.size(); ++r) own += std::max(0, rows.c1[r] - rows.c0[r] + 1);
+        if (own + worth[d] > worth[k]) {
+          worth[k] = own + worth[d];
+          next[k] = static_cast<int>(d);
+          via[k] = a;
+        }
+      }
+    }
+    c = -1;
+    for (const int k : starts)
+      if (c < 0 || worth[static_cast<std::size_t>(k)] > worth[static_cast<std::size_t>(c)]) c = k;
+  }
   if (c < 0) return chain;
   chain.components.push_back(c);
   while (next[static_cast<std::size_t>(c)] >= 0) {
@@ -528,7 +567,7 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
   const EdgeMeasures measures = measure_edges(g);
   const RouteGraph graph(g, in.map.cspace().tolerance());
   const ComponentLists lists(graph, g.nodes().size());
-  const double width = kSameSweep * in.theta_max;
+  const double width = kSameSweep * std::min(in.theta_max, kSameSweepCap);
   // Edges inside a component are the only ones a walk crosses more than once: the
   // candidates for coverage are among them.
   std::vector<char> internal(g.edges().size(), 0);
@@ -537,19 +576,24 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
                   graph.component[static_cast<std::size_t>(g.edges()[e].target)];
   const std::vector<char> representative = coverage_candidates(g, width, internal, graph.component);
 
-  // The start: the first step's landing node, or the shortest node holding the given
-  // start (a relaxation reaches every node holding that one), or free.
+  // The start: the first step's landing node, or a node holding the given start (the
+  // robot is in each of them: the one whose component begins the best chain, the shortest
+  // of those in it), or free.
+  std::vector<int> starts;  // components the chain may begin in (empty: any)
+  if (start.first_step) starts.push_back(graph.component[static_cast<std::size_t>(start.first_step->target)]);
+  else if (start.state)
+    for (const int v : start.containing) starts.push_back(graph.component[static_cast<std::size_t>(v)]);
+  const Chain chain = choose_chain(in, graph, lists, representative, starts);
+  if (chain.components.empty()) return route;
   int entry = -1;
   if (start.first_step) {
     entry = start.first_step->target;
   } else if (start.state) {
     for (const int v : start.containing)
-      if (entry < 0 || length_of(g.nodes()[static_cast<std::size_t>(v)]) < length_of(g.nodes()[static_cast<std::size_t>(entry)]))
+      if (graph.component[static_cast<std::size_t>(v)] == chain.components.front() &&
+          (entry < 0 || length_of(g.nodes()[static_cast<std::size_t>(v)]) < length_of(g.nodes()[static_cast<std::size_t>(entry)])))
         entry = v;
   }
-  const Chain chain =
-      choose_chain(in, graph, lists, representative, entry >= 0 ? graph.component[static_cast<std::size_t>(entry)] : -1);
-  if (chain.components.empty()) return route;
   route.components = chain.components;
 
   // The choice counts every sample an edge adds, however few (Algorithm 1's crossings, its
@@ -717,14 +761,20 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
 
   reverse_delete(chosen, {});
   Route walked = walk_chain(chosen);
-  // Deadheads cover too: drop chosen edges they made redundant, then walk again.
-  const std::size_t before = chosen.size();
-  reverse_delete(chosen, walked.steps);
-  if (chosen.size() < before) walked = walk_chain(chosen);
-  // A coverage target is checked on the walk itself (it may cross an interchangeable edge
-  // instead of a chosen one, which covers a little differently): while it falls short,
-  // more edges are chosen, by the same greedy, for the samples missing.
+  // Without a target, that walk is the plan: it crosses every chosen edge (or one
+  // interchangeable with it), so it gives up no more than the tolerance. Dropping then the
+  // chosen edges its deadheads cover, as with a target below, lost up to twice the
+  // tolerance (the new walk has other deadheads: maze at 1 degree 0.0022 below the
+  // choice's coverage); keeping only the drops whose new walk still held the tolerance
+  // shortened maze and cave at 1 degree by 1-2% for 50% more routing time.
   if (settings.coverage_target) {
+    // Deadheads cover too: drop chosen edges they made redundant, then walk again. The
+    // target is checked on the walk itself (it may cross an interchangeable edge instead
+    // of a chosen one, which covers a little differently): while it falls short, more
+    // edges are chosen, by the same greedy, for the samples missing.
+    const std::size_t before = chosen.size();
+    reverse_delete(chosen, walked.steps);
+    if (chosen.size() < before) walked = walk_chain(chosen);
     const auto walked_samples = [&](const Route& r) {
       CoverageTracker t = fine_tracker();
       for (const StepRegion& f : fixed) t.add(f);

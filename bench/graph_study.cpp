@@ -43,9 +43,9 @@ std::vector<Variant> mechanism_variants() {
   g.adaptive.corner_segments = true;
   v.push_back({"+ corner segments", g});
   g.adaptive.landing_rounds = 1;
-  v.push_back({"+ landing, 1 round", g});
+  v.push_back({"+ landing (1 round)", g});
   g.adaptive.landing_rounds = 2;
-  v.push_back({"+ landing, 2 rounds (default)", g});
+  v.push_back({"+ landing (2 rounds; default)", g});
   return v;
 }
 

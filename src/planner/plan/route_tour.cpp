@@ -243,64 +243,58 @@ Chain choose_chain(const RouteInputs& in, const RouteGraph& route, const Compone
         grid.mark(in.regions(static_cast<std::size_t>(route.arcs[a].edge)));
     area[c] = static_cast<double>(grid.covered());
   }
+  const auto component_of = [&](int node) { return static_cast<std::size_t>(route.component[static_cast<std::size_t>(node)]); };
   std::vector<std::vector<std::size_t>> out(n);
-  for (std::size_t a = 0; a < g.edges().size(); ++a) {  // edges only: relaxations stay inside
-    const int x = route.component[static_cast<std::size_t>(route.arcs[a].tail)];
-    if (x != route.component[static_cast<std::size_t>(route.arcs[a].head)]) out[static_cast<std::size_t>(x)].push_back(a);
-  }
-  // Successors are numbered higher (topological order).
+  for (std::size_t a = 0; a < g.edges().size(); ++a)  // edges only: relaxations stay inside
+    if (component_of(route.arcs[a].tail) != component_of(route.arcs[a].head)) out[component_of(route.arcs[a].tail)].push_back(a);
+  // Longest paths in the DAG (successors are numbered higher: topological order), worth
+  // own(c) per component and arc_worth(a) per one-way edge; a path goes on only into what
+  // is worth something. Then the best beginning: among `starts`, or anywhere.
   std::vector<double> best(n, 0.0);
   std::vector<int> next(n, -1);
   std::vector<std::size_t> via(n, 0);
-  for (std::size_t c = n; c-- > 0;) {
-    best[c] = area[c];
-    for (const std::size_t a : out[c]) {
-      const auto d = static_cast<std::size_t>(route.component[static_cast<std::size_t>(route.arcs[a].head)]);
-      if (best[d] <= 0.0) continue;
-      if (area[c] + best[d] > best[c]) {
-        best[c] = area[c] + best[d];
-        next[c] = static_cast<int>(d);
-        via[c] = a;
-      }
-    }
-  }
-  Chain chain;
-  int c = -1;
-  if (starts.empty()) {
-    for (std::size_t k = 0; k < n; ++k)
-      if (c < 0 || best[k] > best[static_cast<std::size_t>(c)]) c = static_cast<int>(k);
-  } else {
-    for (const int k : starts)
-      if (c < 0 || best[static_cast<std::size_t>(k)] > best[static_cast<std::size_t>(c)]) c = k;
-  }
-  if (c >= 0 && best[static_cast<std::size_t>(c)] <= 0.0 && !starts.empty()) {
-    // No component the start reaches has area: the longest chain by its one-way edges' own
-    // regions (samples on the same grid) instead, over the components the start reaches.
-    std::vector<char> reached(n, 0);
-    for (const int k : starts) reached[static_cast<std::size_t>(k)] = 1;
-    std::vector<double> worth(n, 0.0);
-    for (std::size_t k = 0; k < n; ++k)  // topological order: every predecessor first
-      if (reached[k])
-        for (const std::size_t a : out[k]) reached[static_cast<std::size_t>(route.component[static_cast<std::size_t>(route.arcs[a].head)])] = 1;
-    for (std::size_t k = n; k-- > 0;) {
-      if (!reached[k]) continue;
-      next[k] = -1;
-      for (const std::size_t a : out[k]) {
-        const auto d = static_cast<std::size_t>(route.component[static_cast<std::size_t>(route.arcs[a].head)]);
-        const CoverageGrid::SampleRows rows = grid.rows_of(in.regions(a));
-        double own = 0.0;
-        for (std::size_t r = 0; r < rows.c0.size(); ++r) own += std::max(0, rows.c1[r] - rows.c0[r] + 1);
-        if (own + worth[d] > worth[k]) {
-          worth[k] = own + worth[d];
-          next[k] = static_cast<int>(d);
-          via[k] = a;
+  const auto longest = [&](const auto& own, const auto& arc_worth) {
+    for (std::size_t c = n; c-- > 0;) {
+      best[c] = own(c);
+      next[c] = -1;
+      for (const std::size_t a : out[c]) {
+        const std::size_t d = component_of(route.arcs[a].head);
+        const double onward = arc_worth(a) + best[d];
+        if (onward <= 0.0) continue;
+        if (own(c) + onward > best[c]) {
+          best[c] = own(c) + onward;
+          next[c] = static_cast<int>(d);
+          via[c] = a;
         }
       }
     }
-    c = -1;
-    for (const int k : starts)
-      if (c < 0 || worth[static_cast<std::size_t>(k)] > worth[static_cast<std::size_t>(c)]) c = k;
+    int first = -1;
+    const auto consider = [&](std::size_t k) {
+      if (first < 0 || best[k] > best[static_cast<std::size_t>(first)]) first = static_cast<int>(k);
+    };
+    if (starts.empty())
+      for (std::size_t k = 0; k < n; ++k) consider(k);
+    for (const int k : starts) consider(static_cast<std::size_t>(k));
+    return first;
+  };
+  int c = longest([&](std::size_t k) { return area[k]; }, [](std::size_t) { return 0.0; });
+  if (c >= 0 && best[static_cast<std::size_t>(c)] <= 0.0 && !starts.empty()) {
+    // No component the start reaches has area: the longest chain by its one-way edges' own
+    // regions (samples on the same grid) instead, counted only where the start reaches.
+    std::vector<char> reached(n, 0);
+    for (const int k : starts) reached[static_cast<std::size_t>(k)] = 1;
+    for (std::size_t k = 0; k < n; ++k)  // topological order: every predecessor first
+      if (reached[k])
+        for (const std::size_t a : out[k]) reached[component_of(route.arcs[a].head)] = 1;
+    c = longest([](std::size_t) { return 0.0; }, [&](std::size_t a) {
+      if (!reached[component_of(route.arcs[a].tail)]) return 0.0;
+      const CoverageGrid::SampleRows rows = grid.rows_of(in.regions(a));
+      double samples = 0.0;
+      for (std::size_t r = 0; r < rows.c0.size(); ++r) samples += std::max(0, rows.c1[r] - rows.c0[r] + 1);
+      return samples;
+    });
   }
+  Chain chain;
   if (c < 0) return chain;
   chain.components.push_back(c);
   while (next[static_cast<std::size_t>(c)] >= 0) {
@@ -763,10 +757,10 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
   Route walked = walk_chain(chosen);
   // Without a target, that walk is the plan: it crosses every chosen edge (or one
   // interchangeable with it), so it gives up no more than the tolerance. Dropping then the
-  // chosen edges its deadheads cover, as with a target below, lost up to twice the
-  // tolerance (the new walk has other deadheads: maze at 1 degree 0.0022 below the
-  // choice's coverage); keeping only the drops whose new walk still held the tolerance
-  // shortened maze and cave at 1 degree by 1-2% for 50% more routing time.
+  // chosen edges its deadheads cover, as with a target below, lost more than the
+  // tolerance (the new walk has other deadheads: maze at 1 degree 0.0022 below Algorithm 1
+  // over the same graph); keeping only the drops whose new walk still held the tolerance
+  // shortened maze and cave at 1 degree by 1-2% for 54-80% more routing time.
   if (settings.coverage_target) {
     // Deadheads cover too: drop chosen edges they made redundant, then walk again. The
     // target is checked on the walk itself (it may cross an interchangeable edge instead

@@ -15,8 +15,8 @@
 //    balances the chosen edges' degrees with the cheapest deadheading, pieces left apart
 //    are joined by shortest paths (LEMON's Dijkstra), and the Euler path (LEMON) of the
 //    result is the walk. With a coverage target, a second reverse delete drops chosen
-//    edges the deadheads covered and the walk is made again (without one, that lost up to
-//    twice the tolerance: the new walk has other deadheads).
+//    edges the deadheads covered and the walk is made again (without one, that lost more
+//    than the tolerance: the new walk has other deadheads).
 // Budgets: a coverage target stops the choice once reached; a maximum length keeps the
 // most useful chosen edges whose tour fits, then cuts the walk at the budget.
 #pragma once

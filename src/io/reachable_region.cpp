@@ -1,20 +1,15 @@
-// Purpose: the robot-reachable part of a map, by erosion and dilation (Boost.Geometry buffer).
+// Purpose: the robot-reachable part of a map, by erosion and dilation (polygon offsets).
 #include "io/reachable_region.h"
 
 #include "planner/geometry/boost_geometry.h"
+#include "planner/geometry/polygon_offset.h"
 
 #include <boost/geometry/algorithms/area.hpp>
-#include <boost/geometry/algorithms/buffer.hpp>
 #include <boost/geometry/algorithms/correct.hpp>
 #include <boost/geometry/algorithms/distance.hpp>
 #include <boost/geometry/algorithms/envelope.hpp>
 #include <boost/geometry/algorithms/intersection.hpp>
 #include <boost/geometry/algorithms/is_valid.hpp>
-#include <boost/geometry/strategies/agnostic/buffer_distance_symmetric.hpp>
-#include <boost/geometry/strategies/cartesian/buffer_end_round.hpp>
-#include <boost/geometry/strategies/cartesian/buffer_join_round.hpp>
-#include <boost/geometry/strategies/cartesian/buffer_point_circle.hpp>
-#include <boost/geometry/strategies/cartesian/buffer_side_straight.hpp>
 #include <boost/geometry/strategies/strategies.hpp>
 
 #include <cmath>
@@ -25,16 +20,12 @@ namespace {
 
 namespace bg = boost::geometry;
 
-// Vertices per full circle of the round joins: their chords lie inside the true circle by
-// at most r (1 - cos(pi / n)) = 0.0012 r.
-constexpr int kPointsPerCircle = 64;
+// Largest gap between the round joins' chords and their circles, as a share of the
+// radius: as with 64 vertices per circle, r (1 - cos(pi / 64)) = 0.0012 r.
+const double kChordShare = 1.0 - std::cos(std::numbers::pi / 64.0);
 
-bgx::MultiPolygon buffered(const bgx::MultiPolygon& in, double distance) {
-  bgx::MultiPolygon out;
-  bg::buffer(in, out, bg::strategy::buffer::distance_symmetric<double>(distance), bg::strategy::buffer::side_straight(),
-             bg::strategy::buffer::join_round(kPointsPerCircle), bg::strategy::buffer::end_round(kPointsPerCircle),
-             bg::strategy::buffer::point_circle(kPointsPerCircle));
-  return out;
+bgx::MultiPolygon offset(const Polygon& in, double distance) {
+  return bgx::to_boost(offset_polygon(in, distance, kChordShare * std::abs(distance)));
 }
 
 }  // namespace
@@ -52,9 +43,9 @@ ReachableRegion reachable_region(const Polygon& polygon, double rho, const std::
   // chosen piece by rho plus twice its chords' sagitta plus 1e-6 of the map holds every
   // point within rho of it, so the cut stays clear of every robot position.
   const double erode = rho * (1.0 - 1e-4);
-  const double sagitta = (rho + 1.0) * (1.0 - std::cos(std::numbers::pi / kPointsPerCircle));
+  const double sagitta = (rho + 1.0) * kChordShare;
   const double dilate = rho + 2.0 * sagitta + 1e-6 * scale;
-  const bgx::MultiPolygon eroded = buffered({w}, -erode);
+  const bgx::MultiPolygon eroded = offset(bgx::from_boost(w), -erode);
   result.components = static_cast<int>(eroded.size());
   if (eroded.size() <= 1) return result;
   std::size_t chosen = 0;
@@ -68,7 +59,7 @@ ReachableRegion reachable_region(const Polygon& polygon, double rho, const std::
     for (std::size_t i = 1; i < eroded.size(); ++i)
       if (bg::area(eroded[i]) > bg::area(eroded[chosen])) chosen = i;
   }
-  const bgx::MultiPolygon reach = buffered({eroded[chosen]}, dilate);
+  const bgx::MultiPolygon reach = offset(bgx::from_boost(eroded[chosen]), dilate);
   bgx::MultiPolygon cut;
   bg::intersection(w, reach, cut);
   if (cut.empty()) return result;

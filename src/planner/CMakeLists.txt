@@ -5,6 +5,8 @@ surecover_library(surecover_planner
     geometry/polygon.cpp
     geometry/boost_geometry.cpp
     geometry/convex_clip.cpp
+    geometry/clipper_paths.cpp
+    geometry/polygon_offset.cpp
     geometry/environment.cpp
     cspace/configuration_space.cpp
     cspace/ray_shooter.cpp

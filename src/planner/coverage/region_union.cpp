@@ -3,9 +3,9 @@
 #include "planner/coverage/region_union.h"
 
 #include "planner/geometry/boost_geometry.h"
+#include "planner/geometry/clipper_paths.h"
 
 #include <boost/geometry/algorithms/union.hpp>
-#include <clipper.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -16,30 +16,15 @@
 namespace surecover {
 namespace {
 
+using clipper::collect;
+using clipper::IntegerFrame;
+using clipper::to_path;
+using clipper::touches_itself;
+
 // Inputs per union of the merge tree. A constant, not a function of the thread count, so
 // the tree (and with it every rounding) is the same whatever `threads` is. Clipper's sweep
 // costs about (vertices x active edges), so small groups of neighbours are cheapest.
 constexpr std::size_t kFanIn = 8;
-
-// Integer coordinates up to 1e15 (Clipper's full range, 128-bit products: as fast here as
-// its 2^30 range, and 1e6 times finer). One unit is about 1e-15 of the regions' extent.
-constexpr double kIntegerRange = 1.0e15;
-
-// The map from plane coordinates to Clipper's integers: v -> round((v - origin) * scale).
-// `scale` is a power of two, so the multiplication is exact and the only error is the
-// rounding, at most half a unit per coordinate.
-struct IntegerFrame {
-  Vec2 origin{0.0, 0.0};
-  double scale = 1.0;
-
-  ClipperLib::IntPoint to_int(const Vec2& v) const {
-    return {static_cast<ClipperLib::cInt>(std::llround((v.x() - origin.x()) * scale)),
-            static_cast<ClipperLib::cInt>(std::llround((v.y() - origin.y()) * scale))};
-  }
-  Vec2 to_plane(const ClipperLib::IntPoint& p) const {
-    return {origin.x() + static_cast<double>(p.X) / scale, origin.y() + static_cast<double>(p.Y) / scale};
-  }
-};
 
 // Interleaves the low 16 bits of x and y (Morton / Z order).
 std::uint32_t interleave(std::uint32_t x, std::uint32_t y) {
@@ -98,70 +83,13 @@ std::vector<std::size_t> spatial_order(const std::vector<MultiPolygon>& regions,
   return order;
 }
 
-IntegerFrame frame_for(const Extent& e) {
-  IntegerFrame f;
-  f.origin = 0.5 * (e.lo + e.hi);
-  // A floor relative to the coordinates' size keeps the scale finite for regions that
-  // all collapse to one point (they have no area; the union is then empty).
-  const double floor = 1e-9 * std::max({1.0, std::abs(f.origin.x()), std::abs(f.origin.y())});
-  const double half = std::max({0.5 * (e.hi.x() - e.lo.x()), 0.5 * (e.hi.y() - e.lo.y()), floor});
-  f.scale = std::exp2(std::floor(std::log2(kIntegerRange / half)));
-  return f;
-}
-
-// One ring as a Clipper path with the orientation the non-zero rule needs: outer rings
-// counter-clockwise (positive), holes clockwise, whatever the input's orientation.
-ClipperLib::Path to_path(const Ring& ring, bool hole, const IntegerFrame& frame) {
-  ClipperLib::Path path;
-  path.reserve(ring.size());
-  for (const Vec2& v : ring) path.push_back(frame.to_int(v));
-  if ((signed_area(ring) < 0.0) != hole) std::reverse(path.begin(), path.end());
-  return path;
-}
-
-// True when some ring of the tree visits one point twice.
-bool touches_itself(const ClipperLib::PolyNode& node) {
-  for (const ClipperLib::PolyNode* child : node.Childs) {
-    ClipperLib::Path sorted = child->Contour;
-    std::sort(sorted.begin(), sorted.end(), [](const ClipperLib::IntPoint& a, const ClipperLib::IntPoint& b) {
-      return a.X != b.X ? a.X < b.X : a.Y < b.Y;
-    });
-    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) return true;
-    if (touches_itself(*child)) return true;
-  }
-  return false;
-}
-
-Ring to_ring(const ClipperLib::Path& path, const IntegerFrame& frame) {
-  Ring ring;
-  ring.reserve(path.size());
-  for (const ClipperLib::IntPoint& p : path) ring.push_back(frame.to_plane(p));
-  return ring;
-}
-
-// Outer rings of the tree with their holes, islands inside holes as polygons of their own.
-void collect(const ClipperLib::PolyNode& node, const IntegerFrame& frame, MultiPolygon& out) {
-  for (const ClipperLib::PolyNode* outer : node.Childs) {
-    Polygon polygon;
-    polygon.outer = to_ring(outer->Contour, frame);
-    if (signed_area(polygon.outer) < 0.0) std::reverse(polygon.outer.begin(), polygon.outer.end());
-    for (const ClipperLib::PolyNode* hole : outer->Childs) {
-      Ring ring = to_ring(hole->Contour, frame);
-      if (signed_area(ring) > 0.0) std::reverse(ring.begin(), ring.end());
-      polygon.holes.push_back(std::move(ring));
-      collect(*hole, frame, out);
-    }
-    out.push_back(std::move(polygon));
-  }
-}
-
 }  // namespace
 
 MultiPolygon union_all(const std::vector<MultiPolygon>& regions, int threads) {
   Extent all;
   const std::vector<std::size_t> order = spatial_order(regions, all);
   if (order.empty()) return {};
-  const IntegerFrame frame = frame_for(all);
+  const IntegerFrame frame = clipper::frame_for(all.lo, all.hi);
 
   // Leaves: each region's rings as integer paths, in Z order.
   std::vector<ClipperLib::Paths> level(order.size());

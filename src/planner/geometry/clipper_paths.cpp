@@ -1,0 +1,60 @@
+// Purpose: plain rings to Clipper's integer paths and back.
+#include "planner/geometry/clipper_paths.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace surecover::clipper {
+
+IntegerFrame frame_for(const Vec2& lo, const Vec2& hi) {
+  IntegerFrame f;
+  f.origin = 0.5 * (lo + hi);
+  const double floor = 1e-9 * std::max({1.0, std::abs(f.origin.x()), std::abs(f.origin.y())});
+  const double half = std::max({0.5 * (hi.x() - lo.x()), 0.5 * (hi.y() - lo.y()), floor});
+  f.scale = std::exp2(std::floor(std::log2(kIntegerRange / half)));
+  return f;
+}
+
+ClipperLib::Path to_path(const Ring& ring, bool hole, const IntegerFrame& frame) {
+  ClipperLib::Path path;
+  path.reserve(ring.size());
+  for (const Vec2& v : ring) path.push_back(frame.to_int(v));
+  if ((signed_area(ring) < 0.0) != hole) std::reverse(path.begin(), path.end());
+  return path;
+}
+
+Ring to_ring(const ClipperLib::Path& path, const IntegerFrame& frame) {
+  Ring ring;
+  ring.reserve(path.size());
+  for (const ClipperLib::IntPoint& p : path) ring.push_back(frame.to_plane(p));
+  return ring;
+}
+
+bool touches_itself(const ClipperLib::PolyNode& node) {
+  for (const ClipperLib::PolyNode* child : node.Childs) {
+    ClipperLib::Path sorted = child->Contour;
+    std::sort(sorted.begin(), sorted.end(), [](const ClipperLib::IntPoint& a, const ClipperLib::IntPoint& b) {
+      return a.X != b.X ? a.X < b.X : a.Y < b.Y;
+    });
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) return true;
+    if (touches_itself(*child)) return true;
+  }
+  return false;
+}
+
+void collect(const ClipperLib::PolyNode& node, const IntegerFrame& frame, MultiPolygon& out) {
+  for (const ClipperLib::PolyNode* outer : node.Childs) {
+    Polygon polygon;
+    polygon.outer = to_ring(outer->Contour, frame);
+    if (signed_area(polygon.outer) < 0.0) std::reverse(polygon.outer.begin(), polygon.outer.end());
+    for (const ClipperLib::PolyNode* hole : outer->Childs) {
+      Ring ring = to_ring(hole->Contour, frame);
+      if (signed_area(ring) > 0.0) std::reverse(ring.begin(), ring.end());
+      polygon.holes.push_back(std::move(ring));
+      collect(*hole, frame, out);
+    }
+    out.push_back(std::move(polygon));
+  }
+}
+
+}  // namespace surecover::clipper

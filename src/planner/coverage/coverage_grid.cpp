@@ -26,6 +26,21 @@ template <typename T> void store(T& v, T value) {
   std::atomic_ref<T>(v).store(value, std::memory_order_relaxed);
 }
 
+// Samples of one row in columns [c0, c1] neither covered nor outside W. Counting is most of
+// the router's time; Debian's baseline x86-64 has no popcnt instruction, so on x86-64 this
+// is also built for CPUs that have it and picked at load time.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__POPCNT__) && !defined(__clang__)
+[[gnu::target_clones("popcnt", "default")]]
+#endif
+std::size_t uncovered_in_row(const std::uint64_t* row, const std::uint64_t* out, long c0, long c1) {
+  std::size_t count = 0;
+  for (long w = c0 / 64; w <= c1 / 64; ++w) {
+    const std::uint64_t mask = word_mask(w, c0, c1);
+    count += static_cast<std::size_t>(std::popcount(~(load(row[w]) | out[w]) & mask));
+  }
+  return count;
+}
+
 }  // namespace
 
 CoverageGrid::CoverageGrid(const Vec2& lo, const Vec2& hi, double spacing)
@@ -144,12 +159,7 @@ void CoverageGrid::for_each_row(const StepRegion& region, bool skip_covered, Row
 std::size_t CoverageGrid::count_uncovered(const StepRegion& region, std::size_t enough) const {
   std::size_t count = 0;
   for_each_row(region, true, [&](long r, long c0, long c1) {
-    const std::uint64_t* row = bits_.data() + r * words_per_row_;
-    const std::uint64_t* out = outside_.data() + r * words_per_row_;
-    for (long w = c0 / 64; w <= c1 / 64; ++w) {
-      const std::uint64_t mask = word_mask(w, c0, c1);
-      count += static_cast<std::size_t>(std::popcount(~(load(row[w]) | out[w]) & mask));
-    }
+    count += uncovered_in_row(bits_.data() + r * words_per_row_, outside_.data() + r * words_per_row_, c0, c1);
     return count < enough;
   });
   return count;
@@ -178,12 +188,7 @@ std::size_t CoverageGrid::count_uncovered(const SampleRows& rows, std::size_t en
     const long c0 = rows.c0[i], c1 = rows.c1[i];
     if (c0 > c1) continue;
     const long r = rows.first_row + static_cast<long>(i);
-    const std::uint64_t* row = bits_.data() + r * words_per_row_;
-    const std::uint64_t* out = outside_.data() + r * words_per_row_;
-    for (long w = c0 / 64; w <= c1 / 64; ++w) {
-      const std::uint64_t mask = word_mask(w, c0, c1);
-      count += static_cast<std::size_t>(std::popcount(~(load(row[w]) | out[w]) & mask));
-    }
+    count += uncovered_in_row(bits_.data() + r * words_per_row_, outside_.data() + r * words_per_row_, c0, c1);
   }
   return count;
 }

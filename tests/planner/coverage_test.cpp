@@ -1,6 +1,7 @@
 // Purpose: Theorem 1 regions against brute-force sampled trajectories, inscribed stadia,
 // the coverage grid and the Theorem-2 envelope (planner/coverage/).
 #include "planner/coverage/certainly_covered.h"
+#include "planner/coverage/coverage_counts.h"
 #include "planner/coverage/coverage_grid.h"
 #include "planner/coverage/envelope.h"
 #include "planner/coverage/region_union.h"
@@ -319,6 +320,7 @@ TEST(CoverageGrid, BandsAndSamplesOutsideWKeepCountsExact) {
       const StepRegion query = random_step();
       const std::size_t expected = brute(query, false);
       EXPECT_EQ(grid.count_uncovered(query, ~std::size_t{0}), expected) << k << " " << j;
+      EXPECT_EQ(grid.count_uncovered(grid.rows_of(query), ~std::size_t{0}), expected) << k << " " << j;
       ++(expected ? nonzero : zero);
     }
     const StepRegion step = random_step();
@@ -327,6 +329,35 @@ TEST(CoverageGrid, BandsAndSamplesOutsideWKeepCountsExact) {
   }
   EXPECT_GT(nonzero, 20u);
   EXPECT_GT(zero, 2u);  // late queries fall in covered space: the skips are exercised
+}
+
+TEST(CoverageCounts, SampleRowsCountWhatTheirRegionCounts) {
+  // The reverse delete adds, counts and removes regions by the sample rows a CoverageGrid
+  // over the same W and spacing worked out: the same samples as the region itself.
+  const Environment w = io::read_map(testing::repo_path("maps/small/room_with_hole.yaml")).environment;
+  const double spacing = 0.02;
+  const CoverageGrid grid(w, spacing);
+  CoverageCounts by_region(w, spacing), by_rows(w, spacing);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> px(w.min_corner().x(), w.max_corner().x()), py(w.min_corner().y(), w.max_corner().y());
+  std::vector<StepRegion> steps;
+  for (int k = 0; k < 40; ++k) {
+    const Vec2 p(px(rng), py(rng)), p2(px(rng), py(rng));
+    steps.push_back({p, p + Vec2(0.1, 0.05), p2, p2 + Vec2(-0.05, 0.1), kRho});
+    by_region.add(steps.back());
+    by_rows.add(grid.rows_of(steps.back()));
+  }
+  EXPECT_EQ(by_rows.covered(), by_region.covered());
+  std::size_t unique_total = 0;
+  for (std::size_t k = 0; k < steps.size(); k += 2) {
+    const std::size_t u = by_region.unique(steps[k]);
+    EXPECT_EQ(by_rows.unique(grid.rows_of(steps[k])), u) << k;
+    unique_total += u;
+    by_region.remove(steps[k]);
+    by_rows.remove(grid.rows_of(steps[k]));
+    EXPECT_EQ(by_rows.covered(), by_region.covered()) << k;
+  }
+  EXPECT_GT(unique_total, 0u);
 }
 
 TEST(StepRegion, BandExtentHoldsEveryRowOfTheBand) {

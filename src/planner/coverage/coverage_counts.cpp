@@ -1,8 +1,6 @@
 // Purpose: per-sample region counts over W.
 #include "planner/coverage/coverage_counts.h"
 
-#include "planner/coverage/coverage_grid.h"
-
 #include <algorithm>
 #include <cmath>
 
@@ -43,30 +41,61 @@ void CoverageCounts::for_each_sample_row(const StepRegion& region, Fn&& fn) cons
   }
 }
 
+template <typename Fn>
+void CoverageCounts::for_each_sample_row(const CoverageGrid::SampleRows& rows, Fn&& fn) const {
+  for (std::size_t k = 0; k < rows.c0.size(); ++k) {
+    const long r = rows.first_row + static_cast<long>(k);
+    if (rows.c0[k] <= rows.c1[k] && r >= 0 && r < rows_)
+      fn(static_cast<std::size_t>(r * cols_ + rows.c0[k]), static_cast<std::size_t>(r * cols_ + rows.c1[k]));
+  }
+}
+
+void CoverageCounts::add_samples(std::size_t i0, std::size_t i1) {
+  for (std::size_t i = i0; i <= i1; ++i) {
+    if (!inside_[i]) continue;
+    if (count_[i] == 0) ++covered_;
+    if (count_[i] < 65535) ++count_[i];
+  }
+}
+
+void CoverageCounts::remove_samples(std::size_t i0, std::size_t i1) {
+  for (std::size_t i = i0; i <= i1; ++i) {
+    if (!inside_[i] || count_[i] == 0 || count_[i] == 65535) continue;
+    if (--count_[i] == 0) --covered_;
+  }
+}
+
+std::size_t CoverageCounts::unique_samples(std::size_t i0, std::size_t i1) const {
+  std::size_t n = 0;
+  for (std::size_t i = i0; i <= i1; ++i) n += inside_[i] && count_[i] == 1 ? 1 : 0;
+  return n;
+}
+
 void CoverageCounts::add(const StepRegion& region) {
-  for_each_sample_row(region, [&](std::size_t i0, std::size_t i1) {
-    for (std::size_t i = i0; i <= i1; ++i) {
-      if (!inside_[i]) continue;
-      if (count_[i] == 0) ++covered_;
-      if (count_[i] < 65535) ++count_[i];
-    }
-  });
+  for_each_sample_row(region, [&](std::size_t i0, std::size_t i1) { add_samples(i0, i1); });
 }
 
 void CoverageCounts::remove(const StepRegion& region) {
-  for_each_sample_row(region, [&](std::size_t i0, std::size_t i1) {
-    for (std::size_t i = i0; i <= i1; ++i) {
-      if (!inside_[i] || count_[i] == 0 || count_[i] == 65535) continue;
-      if (--count_[i] == 0) --covered_;
-    }
-  });
+  for_each_sample_row(region, [&](std::size_t i0, std::size_t i1) { remove_samples(i0, i1); });
 }
 
 std::size_t CoverageCounts::unique(const StepRegion& region) const {
   std::size_t n = 0;
-  for_each_sample_row(region, [&](std::size_t i0, std::size_t i1) {
-    for (std::size_t i = i0; i <= i1; ++i) n += inside_[i] && count_[i] == 1 ? 1 : 0;
-  });
+  for_each_sample_row(region, [&](std::size_t i0, std::size_t i1) { n += unique_samples(i0, i1); });
+  return n;
+}
+
+void CoverageCounts::add(const CoverageGrid::SampleRows& rows) {
+  for_each_sample_row(rows, [&](std::size_t i0, std::size_t i1) { add_samples(i0, i1); });
+}
+
+void CoverageCounts::remove(const CoverageGrid::SampleRows& rows) {
+  for_each_sample_row(rows, [&](std::size_t i0, std::size_t i1) { remove_samples(i0, i1); });
+}
+
+std::size_t CoverageCounts::unique(const CoverageGrid::SampleRows& rows) const {
+  std::size_t n = 0;
+  for_each_sample_row(rows, [&](std::size_t i0, std::size_t i1) { n += unique_samples(i0, i1); });
   return n;
 }
 

@@ -3,6 +3,7 @@
 // choosing edges only: the CCR itself is always the exact union of regions.
 #pragma once
 
+#include "planner/coverage/coverage_grid.h"
 #include "planner/coverage/step_region.h"
 #include "planner/geometry/environment.h"
 
@@ -23,11 +24,20 @@ class CoverageCounts {
   void remove(const StepRegion& region);
   // Samples inside W covered by `region` and by no other region added (it must be added).
   std::size_t unique(const StepRegion& region) const;
+  // The same for a region's sample rows worked out by a CoverageGrid over the same W with
+  // the same spacing (CoverageGrid::rows_of: the same samples, without the geometry).
+  void add(const CoverageGrid::SampleRows& rows);
+  void remove(const CoverageGrid::SampleRows& rows);
+  std::size_t unique(const CoverageGrid::SampleRows& rows) const;
   // Samples inside W covered by at least one region.
   std::size_t covered() const { return covered_; }
 
  private:
   template <typename Fn> void for_each_sample_row(const StepRegion& region, Fn&& fn) const;
+  template <typename Fn> void for_each_sample_row(const CoverageGrid::SampleRows& rows, Fn&& fn) const;
+  void add_samples(std::size_t i0, std::size_t i1);
+  void remove_samples(std::size_t i0, std::size_t i1);
+  std::size_t unique_samples(std::size_t i0, std::size_t i1) const;
 
   Vec2 origin_;
   double spacing_;

@@ -51,6 +51,7 @@ CoverageGrid::CoverageGrid(const Vec2& lo, const Vec2& hi, double spacing)
   bits_.assign(static_cast<std::size_t>(words_per_row_ * rows_), 0);
   outside_.assign(bits_.size(), 0);
   full_.assign(static_cast<std::size_t>(words_per_row_ * ((rows_ + kBandRows - 1) / kBandRows)), 0);
+  block_full_.assign(static_cast<std::size_t>(words_per_row_ * ((rows_ + kBlockRows - 1) / kBlockRows)), 0);
 }
 
 void row_crossings(const Environment& w, double y, std::vector<double>& crossings) {
@@ -89,7 +90,41 @@ void CoverageGrid::update_full(long b, long w) {
     const std::size_t i = static_cast<std::size_t>(r * words_per_row_ + w);
     all &= bits_[i] | outside_[i] | pad;  // only the writer calls this: plain reads
   }
-  store(full_[static_cast<std::size_t>(b * words_per_row_ + w)], static_cast<std::uint8_t>(all == ~0ULL ? 1 : 0));
+  std::uint8_t chunks = 0;
+  for (int k = 0; k < 8; ++k)
+    if (((all >> (8 * k)) & 0xFF) == 0xFF) chunks |= static_cast<std::uint8_t>(1u << k);
+  store(full_[static_cast<std::size_t>(b * words_per_row_ + w)], chunks);
+  const long k = b / kBlockBands;
+  const long bands = (rows_ + kBandRows - 1) / kBandRows;
+  std::uint8_t block = 0xFF;
+  for (long i = k * kBlockBands; i < std::min(bands, (k + 1) * kBlockBands); ++i)
+    block &= full_[static_cast<std::size_t>(i * words_per_row_ + w)];
+  store(block_full_[static_cast<std::size_t>(k * words_per_row_ + w)], block);
+}
+
+namespace {
+
+// True when every chunk of `flags` (one byte of chunk bits per word) under columns [c0, c1]
+// is set.
+bool chunks_full(const std::uint8_t* flags, long c0, long c1) {
+  for (long w = c0 / 64; w <= c1 / 64; ++w) {
+    // The chunks of word w that columns [c0, c1] touch.
+    const long k0 = w == c0 / 64 ? (c0 % 64) / 8 : 0;
+    const long k1 = w == c1 / 64 ? (c1 % 64) / 8 : 7;
+    const auto wanted = static_cast<std::uint8_t>((0xFFu >> (7 - k1)) & (0xFFu << k0));
+    if ((load(flags[w]) & wanted) != wanted) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool CoverageGrid::band_full(long b, long c0, long c1) const {
+  return chunks_full(full_.data() + b * words_per_row_, c0, c1);
+}
+
+bool CoverageGrid::block_full(long k, long c0, long c1) const {
+  return chunks_full(block_full_.data() + k * words_per_row_, c0, c1);
 }
 
 void CoverageGrid::clear() {
@@ -125,21 +160,27 @@ void CoverageGrid::for_each_row(const StepRegion& region, bool skip_covered, Row
   // The bounding box's columns, one more on each side against rounding of row intervals.
   long b0 = 0, b1 = 0;
   const bool box_has_columns = columns(lo.x() - spacing_, hi.x() + spacing_, b0, b1);
+  // Does the region's extent over rows [r, last] fall on full chunks only (by `full`)?
+  const auto extent_full = [&](long r, long last, const auto& full) {
+    const auto extent = region.band_extent(origin_.y() + (static_cast<double>(r) + 0.5) * spacing_,
+                                           origin_.y() + (static_cast<double>(last) + 0.5) * spacing_);
+    long e0 = 0, e1 = 0;  // one more column on each side against rounding
+    return !extent || !columns(extent->first - spacing_, extent->second + spacing_, e0, e1) || full(e0, e1);
+  };
   for (long r = r0; r <= r1; ++r) {
-    if (skip_covered && (r % kBandRows == 0 || r == r0)) {
-      // A band whose words under the region's band extent are all full has nothing to
-      // count: skip its rows without computing them (most bands, late in Algorithm 1).
-      const long last = std::min(r1, (r / kBandRows + 1) * kBandRows - 1);
-      const auto extent = region.band_extent(origin_.y() + (static_cast<double>(r) + 0.5) * spacing_,
-                                             origin_.y() + (static_cast<double>(last) + 0.5) * spacing_);
-      long e0 = 0, e1 = 0;  // one more column on each side against rounding
-      bool skip = !extent || !columns(extent->first - spacing_, extent->second + spacing_, e0, e1);
-      if (!skip) {
-        skip = true;
-        const std::uint8_t* band = full_.data() + (r / kBandRows) * words_per_row_;
-        for (long w = e0 / 64; w <= e1 / 64 && skip; ++w) skip = load(band[w]) != 0;
+    // Blocks (64 rows), then bands (8 rows), whose chunks under the region's extent there
+    // are all full have nothing to count: skipped without computing their rows (most of a
+    // region, late in a choice of forays).
+    if (skip_covered && (r % kBlockRows == 0 || r == r0)) {
+      const long last = std::min(r1, (r / kBlockRows + 1) * kBlockRows - 1);
+      if (extent_full(r, last, [&](long c0, long c1) { return block_full(r / kBlockRows, c0, c1); })) {
+        r = last;
+        continue;
       }
-      if (skip) {
+    }
+    if (skip_covered && (r % kBandRows == 0 || r == r0)) {
+      const long last = std::min(r1, (r / kBandRows + 1) * kBandRows - 1);
+      if (extent_full(r, last, [&](long c0, long c1) { return band_full(r / kBandRows, c0, c1); })) {
         r = last;
         continue;
       }

@@ -54,6 +54,9 @@ class CoverageGrid {
   // True when every sample of row r in columns [c0, c1] is covered or outside W.
   bool row_covered(long r, long c0, long c1) const;
   // Recomputes full_ of band b, word w.
+  // True when the chunks of band b (or of block k) under columns [c0, c1] are all full.
+  bool band_full(long b, long c0, long c1) const;
+  bool block_full(long k, long c0, long c1) const;
   void update_full(long b, long w);
   // Calls fn(row, first column, last column) for the region's samples row by row, until fn
   // returns false; with skip_covered, rows fully covered under the bounding box are skipped.
@@ -66,10 +69,16 @@ class CoverageGrid {
   long words_per_row_ = 0;
   std::vector<std::uint64_t> bits_;     // 1 = covered
   std::vector<std::uint64_t> outside_;  // 1 = outside W (all 0 without W)
-  // Bands of kBandRows rows: full_[b * words_per_row_ + w] = 1 when every sample of band b
-  // in word w is covered or outside W, so a region there has nothing to count.
+  // Bands of kBandRows rows, in chunks of 8 columns: bit k of full_[b * words_per_row_ + w]
+  // is set when every sample of band b in columns 64 w + 8 k .. + 7 is covered or outside
+  // W, so a region whose extent there falls on such chunks only has nothing to count.
   static constexpr long kBandRows = 8;
   std::vector<std::uint8_t> full_;
+  // Blocks of kBlockBands bands (64 rows), the same way: block_full_[k * words_per_row_ + w]
+  // is the AND of its bands' full_, so a region skips 64 rows with one extent.
+  static constexpr long kBlockBands = 8;
+  static constexpr long kBlockRows = kBandRows * kBlockBands;
+  std::vector<std::uint8_t> block_full_;
   std::size_t covered_ = 0;
 };
 

@@ -688,19 +688,25 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
   double budget = settings.coverage_target
                       ? std::max(0.0, static_cast<double>(tracker.covered_samples()) - static_cast<double>(target_samples))
                       : kToleranceSpent * settings.coverage_tolerance * free_area / sample_area;
+  // Chosen edges are pool candidates: their sample rows are worked out already.
+  std::vector<std::int32_t> rows_index(g.edges().size(), -1);
+  for (std::size_t i = 0; i < candidates.size(); ++i) rows_index[candidates[i]] = static_cast<std::int32_t>(i);
+  const auto rows_of_chosen = [&](std::size_t e) -> const CoverageGrid::SampleRows& {
+    return rows[static_cast<std::size_t>(rows_index[e])];
+  };
   const auto reverse_delete = [&](std::vector<std::size_t>& tasks, const std::vector<std::size_t>& also_crossed) {
     CoverageCounts counts(in.map.environment(), in.coverage_grid);
     for (const StepRegion& r : fixed) counts.add(r);
     std::vector<char> added(g.edges().size(), 0);
-    for (const std::size_t e : tasks) counts.add(in.regions(e)), added[e] = 1;
+    for (const std::size_t e : tasks) counts.add(rows_of_chosen(e)), added[e] = 1;
     for (const std::size_t e : also_crossed)
       if (!added[e]) counts.add(in.regions(e)), added[e] = 1;
     std::vector<std::pair<double, std::size_t>> order;
-    for (const std::size_t e : tasks) order.push_back({static_cast<double>(counts.unique(in.regions(e))) / cost(e), e});
+    for (const std::size_t e : tasks) order.push_back({static_cast<double>(counts.unique(rows_of_chosen(e))) / cost(e), e});
     std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     std::vector<char> dropped(g.edges().size(), 0);
     for (const auto& [ratio, e] : order) {
-      const StepRegion r = in.regions(e);
+      const CoverageGrid::SampleRows& r = rows_of_chosen(e);
       const double lost = static_cast<double>(counts.unique(r));
       if (lost > budget) continue;
       budget -= lost;

@@ -17,6 +17,6 @@ environments:
   - { name: tb3_sandbox, map: ../maps/real/ros/nav2_tb3_sandbox/tb3_sandbox.yaml, start: [1.116807280900009, -2.1927786404500056], radius: 0.1 }
   - { name: lse_arena, map: ../maps/real/ros/navtut_lse_arena/lse_arena.yaml, start: [1.1, 1.4875] }
   - { name: arena, map: ../maps/real/movingai/pibt2_arena.map, start: [17.8, 23.549999999999997], cell_size: 0.5 }
-  - { name: maze_32_32_4, map: ../maps/real/movingai/pibt2_maze-32-32-4.map, start: [5.399138294029484, 15.199999683792317], cell_size: 0.5 }
+  - { name: maze_32_32_4, map: ../maps/real/movingai/pibt2_maze-32-32-4.map, start: [5.399138294029484, 15.2], cell_size: 0.5 }
   - { name: room_32_32_4, map: ../maps/real/movingai/pibt2_room-32-32-4.map, start: [12.000000000000002, 2.475], cell_size: 0.65 }
 output: { dir: ../out/real-maps }

@@ -1,14 +1,15 @@
-// Purpose: the robot-reachable part of a map, by erosion and dilation (polygon offsets).
+// Purpose: the robot-reachable part of a map, by erosion and dilation (polygon offsets)
+// and an intersection that keeps the walls where they are.
 #include "io/reachable_region.h"
 
 #include "planner/geometry/boost_geometry.h"
+#include "planner/geometry/polygon_intersection.h"
 #include "planner/geometry/polygon_offset.h"
 
 #include <boost/geometry/algorithms/area.hpp>
 #include <boost/geometry/algorithms/correct.hpp>
 #include <boost/geometry/algorithms/distance.hpp>
 #include <boost/geometry/algorithms/envelope.hpp>
-#include <boost/geometry/algorithms/intersection.hpp>
 #include <boost/geometry/algorithms/is_valid.hpp>
 #include <boost/geometry/strategies/strategies.hpp>
 
@@ -59,9 +60,8 @@ ReachableRegion reachable_region(const Polygon& polygon, double rho, const std::
     for (std::size_t i = 1; i < eroded.size(); ++i)
       if (bg::area(eroded[i]) > bg::area(eroded[chosen])) chosen = i;
   }
-  const bgx::MultiPolygon reach = offset(bgx::from_boost(eroded[chosen]), dilate);
-  bgx::MultiPolygon cut;
-  bg::intersection(w, reach, cut);
+  const MultiPolygon reach = offset_polygon(bgx::from_boost(eroded[chosen]), dilate, kChordShare * dilate);
+  const bgx::MultiPolygon cut = bgx::to_boost(intersect_polygons(bgx::from_boost(w), reach));
   if (cut.empty()) return result;
   std::size_t largest = 0;
   for (std::size_t i = 1; i < cut.size(); ++i)

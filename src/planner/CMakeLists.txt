@@ -7,6 +7,7 @@ surecover_library(surecover_planner
     geometry/convex_clip.cpp
     geometry/clipper_paths.cpp
     geometry/polygon_offset.cpp
+    geometry/polygon_intersection.cpp
     geometry/environment.cpp
     cspace/configuration_space.cpp
     cspace/ray_shooter.cpp

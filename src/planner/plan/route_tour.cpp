@@ -144,48 +144,64 @@ struct ComponentLists {
 std::vector<char> coverage_candidates(const SegmentGraph& g, double width, const std::vector<char>& allowed,
                                       const std::vector<int>& component) {
   std::vector<char> keep(g.edges().size(), 0);
-  std::vector<std::size_t> order;
   const auto face_of = [&](std::size_t e) { return g.nodes()[static_cast<std::size_t>(g.edges()[e].target)].face; };
-  const auto target_length = [&](std::size_t e) { return length_of(g.nodes()[static_cast<std::size_t>(g.edges()[e].target)]); };
+  std::vector<double> node_length(g.nodes().size());
+  for (std::size_t v = 0; v < g.nodes().size(); ++v) node_length[v] = length_of(g.nodes()[v]);
+  // Each source's out-edges by target face, then heading, then index (kept contiguous: the
+  // sort is over every edge of the graph).
+  struct Out {
+    int face;
+    double u;
+    std::size_t edge;
+    double target_length;
+  };
+  std::vector<Out> order;
   for (std::size_t v = 0; v < g.nodes().size(); ++v) {
-    order.resize(g.out_edges(static_cast<int>(v)).size());
-    std::iota(order.begin(), order.end(), g.first_out_edge(static_cast<int>(v)));
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      if (face_of(a) != face_of(b)) return face_of(a) < face_of(b);
-      return g.edges()[a].u != g.edges()[b].u ? g.edges()[a].u < g.edges()[b].u : a < b;
+    const auto span = g.out_edges(static_cast<int>(v));
+    const std::size_t first = g.first_out_edge(static_cast<int>(v));
+    order.clear();
+    for (std::size_t k = 0; k < span.size(); ++k)
+      order.push_back({g.nodes()[static_cast<std::size_t>(span[k].target)].face, span[k].u, first + k,
+                       node_length[static_cast<std::size_t>(span[k].target)]});
+    std::sort(order.begin(), order.end(), [](const Out& a, const Out& b) {
+      return std::tie(a.face, a.u, a.edge) < std::tie(b.face, b.u, b.edge);
     });
     for (std::size_t i = 0; i < order.size();) {
-      std::size_t best = order[i];
+      std::size_t best = i;
       std::size_t j = i + 1;
-      for (; j < order.size() && face_of(order[j]) == face_of(order[i]) &&
-             g.edges()[order[j]].u - g.edges()[order[i]].u <= width;
-           ++j)
-        if (target_length(order[j]) < target_length(best)) best = order[j];
-      keep[best] = allowed[best];
+      for (; j < order.size() && order[j].face == order[i].face && order[j].u - order[i].u <= width; ++j)
+        if (order[j].target_length < order[best].target_length) best = j;
+      keep[order[best].edge] = allowed[order[best].edge];
       i = j;
     }
   }
   // Dominance across nested sources: group the kept edges by (source face, target face,
   // heading in steps of `width`), and drop an edge when an edge of the same or a
   // neighbouring step comes from a strictly shorter source inside its source.
+  // Each kept edge with what the test needs of it and its source, side by side.
   struct Key {
     int from_face, to_face;
     long step;
     std::size_t edge;
+    double u;
+    int source_component;
+    double source_start, source_length;
   };
   std::vector<Key> keys;
   for (std::size_t e = 0; e < g.edges().size(); ++e)
-    if (keep[e])
-      keys.push_back({g.nodes()[static_cast<std::size_t>(g.edges()[e].source)].face, face_of(e),
-                      static_cast<long>(std::floor(g.edges()[e].u / width)), e});
+    if (keep[e]) {
+      const auto v = static_cast<std::size_t>(g.edges()[e].source);
+      keys.push_back({g.nodes()[v].face, face_of(e), static_cast<long>(std::floor(g.edges()[e].u / width)), e,
+                      g.edges()[e].u, component[v], g.nodes()[v].start, node_length[v]});
+    }
   std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
     return std::tie(a.from_face, a.to_face, a.step, a.edge) < std::tie(b.from_face, b.to_face, b.step, b.edge);
   });
   const double tol = 1e-9;
-  const auto inside = [&](std::size_t small, std::size_t big) {  // source of `small` strictly inside that of `big`
-    const Node& s = g.nodes()[static_cast<std::size_t>(g.edges()[small].source)];
-    const Node& b = g.nodes()[static_cast<std::size_t>(g.edges()[big].source)];
-    return s.start >= b.start - tol && s.start + length_of(s) <= b.start + length_of(b) + tol && length_of(s) < length_of(b) - tol;
+  const auto inside = [&](const Key& small, const Key& big) {  // source of `small` strictly inside that of `big`
+    return small.source_start >= big.source_start - tol &&
+           small.source_start + small.source_length <= big.source_start + big.source_length + tol &&
+           small.source_length < big.source_length - tol;
   };
   std::vector<char> dominated(g.edges().size(), 0);
   for (std::size_t i = 0; i < keys.size();) {
@@ -195,10 +211,8 @@ std::vector<char> coverage_candidates(const SegmentGraph& g, double width, const
       const auto first = std::lower_bound(keys.begin() + static_cast<std::ptrdiff_t>(i), keys.begin() + static_cast<std::ptrdiff_t>(j),
                                           keys[a].step - 1, [](const Key& k, long step) { return k.step < step; });
       for (auto b = first; b != keys.begin() + static_cast<std::ptrdiff_t>(j) && b->step <= keys[a].step + 1; ++b)
-        if (b->edge != keys[a].edge && std::abs(wrap_angle(g.edges()[b->edge].u - g.edges()[keys[a].edge].u)) <= width &&
-            component[static_cast<std::size_t>(g.edges()[b->edge].source)] ==
-                component[static_cast<std::size_t>(g.edges()[keys[a].edge].source)] &&
-            inside(b->edge, keys[a].edge)) {
+        if (b->edge != keys[a].edge && inside(*b, keys[a]) && b->source_component == keys[a].source_component &&
+            std::abs(wrap_angle(b->u - keys[a].u)) <= width) {
           dominated[keys[a].edge] = 1;
           break;
         }

@@ -8,14 +8,12 @@
 #include "planner/plan/scan_ahead.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <numbers>
 #include <numeric>
 #include <queue>
-#include <thread>
 #include <tuple>
 
 namespace surecover {
@@ -627,6 +625,7 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
       settings.coverage_target ? static_cast<std::size_t>(std::ceil(*settings.coverage_target * free_area / sample_area)) : 0;
   CoverageTracker tracker = fine_tracker();
   for (const StepRegion& r : fixed) tracker.add(r);
+  std::vector<CoverageGrid::SampleRows> rows;  // of each pool candidate, in pool order
   // 1. A pool: each candidate, longest first, kept when it adds coverage (as Algorithm 1
   //    asks: one count each, which stops as soon as it has enough). The pool's union is every
   //    candidate's, in about a tenth of them.
@@ -641,8 +640,12 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
         [&](std::size_t i) {
           const StepRegion r = in.regions(candidates[i]);
           if (!scan.adds_coverage(r)) return;
-          scan.add(r);
+          // Its sample rows, marked here and kept: the greedy counts them many times (the
+          // trackers' grids have the same samples).
+          CoverageGrid::SampleRows sample_rows = scan.rows_of(r);
+          scan.add(sample_rows);
           pool.push_back(candidates[i]);
+          rows.push_back(std::move(sample_rows));
         },
         in.threads);
     candidates = std::move(pool);
@@ -655,19 +658,6 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
     std::size_t edge;
     bool operator<(const Item& o) const { return score != o.score ? score < o.score : edge > o.edge; }
   };
-  // Each candidate's sample rows, worked out once (in parallel, each in its own slot): the
-  // greedy counts them many times.
-  std::vector<CoverageGrid::SampleRows> rows(candidates.size());
-  {
-    std::atomic<std::size_t> next{0};
-    const auto work = [&] {
-      for (std::size_t i = next++; i < candidates.size(); i = next++) rows[i] = tracker.rows_of(in.regions(candidates[i]));
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < in.threads; ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
-  }
   std::priority_queue<Item> queue;  // Item::edge: the candidate's index
   for (std::size_t i = 0; i < candidates.size(); ++i) {  // an upper bound: the area of one stadium
     const std::size_t e = candidates[i];

@@ -25,10 +25,6 @@ namespace bg = boost::geometry;
 // radius: as with 64 vertices per circle, r (1 - cos(pi / 64)) = 0.0012 r.
 const double kChordShare = 1.0 - std::cos(std::numbers::pi / 64.0);
 
-bgx::MultiPolygon offset(const Polygon& in, double distance) {
-  return bgx::to_boost(offset_polygon(in, distance, kChordShare * std::abs(distance)));
-}
-
 }  // namespace
 
 ReachableRegion reachable_region(const Polygon& polygon, double rho, const std::optional<Vec2>& near) {
@@ -46,22 +42,23 @@ ReachableRegion reachable_region(const Polygon& polygon, double rho, const std::
   const double erode = rho * (1.0 - 1e-4);
   const double sagitta = (rho + 1.0) * kChordShare;
   const double dilate = rho + 2.0 * sagitta + 1e-6 * scale;
-  const bgx::MultiPolygon eroded = offset(bgx::from_boost(w), -erode);
+  // Both offsets and the cut take rings of any orientation.
+  const MultiPolygon eroded = offset_polygon(polygon, -erode, kChordShare * erode);
   result.components = static_cast<int>(eroded.size());
   if (eroded.size() <= 1) return result;
   std::size_t chosen = 0;
   if (near) {
     double best = 1e300;
     for (std::size_t i = 0; i < eroded.size(); ++i) {
-      const double d = bg::distance(bgx::to_point(*near), eroded[i]);
+      const double d = bg::distance(bgx::to_point(*near), bgx::to_boost(eroded[i]));
       if (d < best) best = d, chosen = i;
     }
   } else {
     for (std::size_t i = 1; i < eroded.size(); ++i)
-      if (bg::area(eroded[i]) > bg::area(eroded[chosen])) chosen = i;
+      if (area(eroded[i]) > area(eroded[chosen])) chosen = i;
   }
-  const MultiPolygon reach = offset_polygon(bgx::from_boost(eroded[chosen]), dilate, kChordShare * dilate);
-  const bgx::MultiPolygon cut = bgx::to_boost(intersect_polygons(bgx::from_boost(w), reach));
+  const MultiPolygon reach = offset_polygon(eroded[chosen], dilate, kChordShare * dilate);
+  const bgx::MultiPolygon cut = bgx::to_boost(intersect_polygons(polygon, reach));
   if (cut.empty()) return result;
   std::size_t largest = 0;
   for (std::size_t i = 1; i < cut.size(); ++i)

@@ -338,6 +338,10 @@ TEST(CoverageCounts, SampleRowsCountWhatTheirRegionCounts) {
   const double spacing = 0.02;
   const CoverageGrid grid(w, spacing);
   CoverageCounts by_region(w, spacing), by_rows(w, spacing);
+  EXPECT_TRUE(by_rows.same_samples(grid));
+  EXPECT_FALSE(by_rows.same_samples(CoverageGrid(w, 2 * spacing)));
+  EXPECT_TRUE(grid.same_samples(CoverageGrid(w, spacing)));
+  EXPECT_FALSE(grid.same_samples(CoverageGrid(w.min_corner(), w.max_corner() + Vec2(1, 0), spacing)));
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> px(w.min_corner().x(), w.max_corner().x()), py(w.min_corner().y(), w.max_corner().y());
   std::vector<StepRegion> steps;

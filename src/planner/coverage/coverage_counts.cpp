@@ -26,6 +26,10 @@ CoverageCounts::CoverageCounts(const Environment& w, double spacing) : origin_(w
   }
 }
 
+bool CoverageCounts::same_samples(const CoverageGrid& grid) const {
+  return grid.origin() == origin_ && grid.spacing() == spacing_ && grid.column_count() == cols_ && grid.row_count() == rows_;
+}
+
 template <typename Fn>
 void CoverageCounts::for_each_sample_row(const StepRegion& region, Fn&& fn) const {
   const auto [lo, hi] = region.bounds();

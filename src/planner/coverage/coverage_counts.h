@@ -19,6 +19,8 @@ class CoverageCounts {
   CoverageCounts(const Environment& w, double spacing);
 
   double spacing() const { return spacing_; }
+  // True when `grid` has the same sample points (its SampleRows may be added here).
+  bool same_samples(const CoverageGrid& grid) const;
   void add(const StepRegion& region);
   // `region` must have been added before.
   void remove(const StepRegion& region);

@@ -41,6 +41,19 @@ std::size_t uncovered_in_row(const std::uint64_t* row, const std::uint64_t* out,
   return count;
 }
 
+// True when every chunk of `flags` (one byte of chunk bits per word) under columns [c0, c1]
+// is set.
+bool chunks_full(const std::uint8_t* flags, long c0, long c1) {
+  for (long w = c0 / 64; w <= c1 / 64; ++w) {
+    // The chunks of word w that columns [c0, c1] touch.
+    const long k0 = w == c0 / 64 ? (c0 % 64) / 8 : 0;
+    const long k1 = w == c1 / 64 ? (c1 % 64) / 8 : 7;
+    const auto wanted = static_cast<std::uint8_t>((0xFFu >> (7 - k1)) & (0xFFu << k0));
+    if ((load(flags[w]) & wanted) != wanted) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 CoverageGrid::CoverageGrid(const Vec2& lo, const Vec2& hi, double spacing)
@@ -101,23 +114,6 @@ void CoverageGrid::update_full(long b, long w) {
     block &= full_[static_cast<std::size_t>(i * words_per_row_ + w)];
   store(block_full_[static_cast<std::size_t>(k * words_per_row_ + w)], block);
 }
-
-namespace {
-
-// True when every chunk of `flags` (one byte of chunk bits per word) under columns [c0, c1]
-// is set.
-bool chunks_full(const std::uint8_t* flags, long c0, long c1) {
-  for (long w = c0 / 64; w <= c1 / 64; ++w) {
-    // The chunks of word w that columns [c0, c1] touch.
-    const long k0 = w == c0 / 64 ? (c0 % 64) / 8 : 0;
-    const long k1 = w == c1 / 64 ? (c1 % 64) / 8 : 7;
-    const auto wanted = static_cast<std::uint8_t>((0xFFu >> (7 - k1)) & (0xFFu << k0));
-    if ((load(flags[w]) & wanted) != wanted) return false;
-  }
-  return true;
-}
-
-}  // namespace
 
 bool CoverageGrid::band_full(long b, long c0, long c1) const {
   return chunks_full(full_.data() + b * words_per_row_, c0, c1);

@@ -26,6 +26,14 @@ class CoverageGrid {
   CoverageGrid(const Environment& w, double spacing);
 
   double spacing() const { return spacing_; }
+  // The sample points: columns x rows at the centres of cells of `spacing` from `origin`.
+  const Vec2& origin() const { return origin_; }
+  long column_count() const { return cols_; }
+  long row_count() const { return rows_; }
+  // True when `other` has the same sample points: the SampleRows of one are the other's.
+  bool same_samples(const CoverageGrid& other) const {
+    return origin_ == other.origin_ && spacing_ == other.spacing_ && cols_ == other.cols_ && rows_ == other.rows_;
+  }
 
   // The sample columns of a region, row by row: row first_row + i holds columns
   // [c0[i], c1[i]] (none when c0[i] > c1[i]). Worked out once, counted and marked many times
@@ -53,10 +61,10 @@ class CoverageGrid {
   bool columns(double lo, double hi, long& first, long& last) const;
   // True when every sample of row r in columns [c0, c1] is covered or outside W.
   bool row_covered(long r, long c0, long c1) const;
-  // Recomputes full_ of band b, word w.
   // True when the chunks of band b (or of block k) under columns [c0, c1] are all full.
   bool band_full(long b, long c0, long c1) const;
   bool block_full(long k, long c0, long c1) const;
+  // Recomputes full_ of band b, word w, and block_full_ of its block.
   void update_full(long b, long w);
   // Calls fn(row, first column, last column) for the region's samples row by row, until fn
   // returns false; with skip_covered, rows fully covered under the bounding box are skipped.

@@ -26,6 +26,7 @@ class CoverageTracker {
   std::size_t enough() const { return enough_; }
   // Records a crossed step: its sample points are covered from now on.
   void add(const StepRegion& step) { grid_.mark(step); }
+  const CoverageGrid& grid() const { return grid_; }
   // Sample points covered so far (x spacing^2: an estimate of the CCR's area).
   std::size_t covered_samples() const { return grid_.covered(); }
 

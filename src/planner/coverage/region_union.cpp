@@ -19,7 +19,6 @@ namespace {
 using clipper::collect;
 using clipper::IntegerFrame;
 using clipper::to_path;
-using clipper::touches_itself;
 
 // Inputs per union of the merge tree. A constant, not a function of the thread count, so
 // the tree (and with it every rounding) is the same whatever `threads` is. Clipper's sweep
@@ -121,17 +120,12 @@ MultiPolygon union_all(const std::vector<MultiPolygon>& regions, int threads) {
     for (auto& t : pool) t.join();
     level = std::move(next);
   }
-  // Root: the last group, into a tree of outer rings and holes. Clipper's strictly simple
-  // mode is quadratic in a ring's length, so it is asked for only when a ring of the plain
-  // result visits a point twice (it touches itself: valid for Clipper, not for OGC/Boost).
+  // Root: the last group, into a tree of outer rings and holes (strictly simple only when
+  // a ring of the plain result visits a point twice: valid for Clipper, not for Boost).
   ClipperLib::PolyTree tree;
-  for (const bool strictly_simple : {false, true}) {
-    ClipperLib::Clipper clipper;
-    for (const ClipperLib::Paths& paths : level) clipper.AddPaths(paths, ClipperLib::ptSubject, true);
-    clipper.StrictlySimple(strictly_simple);
-    clipper.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-    if (!touches_itself(tree)) break;
-  }
+  clipper::execute_valid(ClipperLib::ctUnion, [&](ClipperLib::Clipper& c) {
+    for (const ClipperLib::Paths& paths : level) c.AddPaths(paths, ClipperLib::ptSubject, true);
+  }, tree);
   MultiPolygon out;
   collect(tree, frame, out);
   return out;

@@ -42,6 +42,17 @@ bool touches_itself(const ClipperLib::PolyNode& node) {
   return false;
 }
 
+void execute_valid(ClipperLib::ClipType type, const std::function<void(ClipperLib::Clipper&)>& add_paths,
+                   ClipperLib::PolyTree& tree) {
+  for (const bool strictly_simple : {false, true}) {
+    ClipperLib::Clipper clipper;
+    add_paths(clipper);
+    clipper.StrictlySimple(strictly_simple);
+    clipper.Execute(type, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    if (!touches_itself(tree)) return;
+  }
+}
+
 void collect(const ClipperLib::PolyNode& node, const IntegerFrame& frame, MultiPolygon& out) {
   for (const ClipperLib::PolyNode* outer : node.Childs) {
     Polygon polygon;

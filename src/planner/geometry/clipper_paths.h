@@ -6,6 +6,8 @@
 
 #include <clipper.hpp>
 
+#include <functional>
+
 namespace surecover::clipper {
 
 // Integer coordinates up to 1e15 (Clipper's full range, 128-bit products: as fast here as
@@ -40,6 +42,12 @@ Ring to_ring(const ClipperLib::Path& path, const IntegerFrame& frame);
 // True when some ring of the tree visits one point twice (valid for Clipper, not for
 // OGC/Boost.Geometry).
 bool touches_itself(const ClipperLib::PolyNode& node);
+
+// Runs `type` (non-zero fill) on the paths `add_paths` gives a Clipper into `tree`; only
+// when a ring of that result touches itself, again in Clipper's strictly simple mode (it
+// is quadratic in a ring's length, so not asked for by default).
+void execute_valid(ClipperLib::ClipType type, const std::function<void(ClipperLib::Clipper&)>& add_paths,
+                   ClipperLib::PolyTree& tree);
 
 // Outer rings of the tree with their holes, islands inside holes as polygons of their own;
 // outer rings counter-clockwise, holes clockwise.

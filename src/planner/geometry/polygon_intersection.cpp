@@ -22,14 +22,10 @@ MultiPolygon intersect_polygons(const Polygon& a, const MultiPolygon& b) {
   paths_of(a, subject);
   for (const Polygon& p : b) paths_of(p, clip);
   ClipperLib::PolyTree tree;
-  for (const bool strictly_simple : {false, true}) {
-    ClipperLib::Clipper clipper;
-    clipper.AddPaths(subject, ClipperLib::ptSubject, true);
-    clipper.AddPaths(clip, ClipperLib::ptClip, true);
-    clipper.StrictlySimple(strictly_simple);
-    clipper.Execute(ClipperLib::ctIntersection, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-    if (!clipper::touches_itself(tree)) break;
-  }
+  clipper::execute_valid(ClipperLib::ctIntersection, [&](ClipperLib::Clipper& c) {
+    c.AddPaths(subject, ClipperLib::ptSubject, true);
+    c.AddPaths(clip, ClipperLib::ptClip, true);
+  }, tree);
   MultiPolygon out;
   clipper::collect(tree, frame, out);
   return out;

@@ -24,10 +24,7 @@ MultiPolygon offset_polygon(const Polygon& polygon, double distance, double chor
   if (clipper::touches_itself(tree)) {  // rings touching themselves are invalid for Boost
     ClipperLib::Paths touching;
     ClipperLib::PolyTreeToPaths(tree, touching);
-    ClipperLib::Clipper simple;
-    simple.StrictlySimple(true);
-    simple.AddPaths(touching, ClipperLib::ptSubject, true);
-    simple.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    clipper::execute_valid(ClipperLib::ctUnion, [&](ClipperLib::Clipper& c) { c.AddPaths(touching, ClipperLib::ptSubject, true); }, tree);
   }
   MultiPolygon out;
   clipper::collect(tree, frame, out);

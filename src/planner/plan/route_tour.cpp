@@ -14,6 +14,7 @@
 #include <numbers>
 #include <numeric>
 #include <queue>
+#include <stdexcept>
 #include <tuple>
 
 namespace surecover {
@@ -632,6 +633,7 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
   {
     CoverageTracker scan = in.new_tracker();
     for (const StepRegion& r : fixed) scan.add(r);
+    const bool shared_samples = scan.grid().same_samples(tracker.grid());
     std::stable_sort(candidates.begin(), candidates.end(),
                      [&](std::size_t a, std::size_t b) { return measures.length[a] > measures.length[b]; });
     std::vector<std::size_t> pool;
@@ -640,10 +642,11 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
         [&](std::size_t i) {
           const StepRegion r = in.regions(candidates[i]);
           if (!scan.adds_coverage(r)) return;
-          // Its sample rows, marked here and kept: the greedy counts them many times (the
-          // trackers' grids have the same samples).
-          CoverageGrid::SampleRows sample_rows = scan.rows_of(r);
-          scan.add(sample_rows);
+          // Its sample rows on the greedy's grid, kept: the greedy counts them many times
+          // (and marks the scan's grid with them when it has the same samples).
+          CoverageGrid::SampleRows sample_rows = tracker.rows_of(r);
+          if (shared_samples) scan.add(sample_rows);
+          else scan.add(r);
           pool.push_back(candidates[i]);
           rows.push_back(std::move(sample_rows));
         },
@@ -700,6 +703,8 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
   };
   const auto reverse_delete = [&](std::vector<std::size_t>& tasks, const std::vector<std::size_t>& also_crossed) {
     CoverageCounts counts(in.map.environment(), in.coverage_grid);
+    if (!counts.same_samples(tracker.grid()))  // both are made here, over W, with one spacing
+      throw std::logic_error("route_tour: the reverse delete's counts and the tracker sample different points");
     for (const StepRegion& r : fixed) counts.add(r);
     std::vector<char> added(g.edges().size(), 0);
     for (const std::size_t e : tasks) counts.add(rows_of_chosen(e)), added[e] = 1;

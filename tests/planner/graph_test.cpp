@@ -108,7 +108,7 @@ std::vector<Edge> edges_by_definition(const SegmentGraph& g, const RayShooter& r
         from.inward.dot(face.a - from.q) <= tol && from.inward.dot(face.b - from.q) <= tol)
       continue;
     if (cross(face.unit(), from.p - face.a) <= tol || cross(face.unit(), from.q - face.a) <= tol) continue;
-    const auto interval = landing_actions(from.p, from.q, t.p, t.q, from.inward, theta, 1e-6);
+    const auto interval = landing_actions(from.p, from.q, t.p, t.q, angle_of(from.inward), theta, 1e-6);
     if (!interval) continue;
     const double u = wrap_angle(interval->middle());
     const auto next = next_possible_states(rays, from, u, theta);

@@ -170,7 +170,10 @@ RayShooter::RayShooter(RayShooter&&) noexcept = default;
 RayShooter& RayShooter::operator=(RayShooter&&) noexcept = default;
 
 std::optional<RayHit> RayShooter::shoot(const Vec2& origin, double angle) const {
-  const Vec2 d = direction(angle);
+  return shoot(origin, direction(angle));
+}
+
+std::optional<RayHit> RayShooter::shoot(const Vec2& origin, const Vec2& d) const {
   const double reach = index_->reach;
   const double tol = cspace_->tolerance();
   const double param_slack = 1e-9;  // end points are shared: accept hits just beyond them

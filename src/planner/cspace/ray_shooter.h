@@ -29,6 +29,8 @@ class RayShooter {
   // distance 0. Ties at a shared end point go to the lower primitive (faces before arcs).
   // nullopt when nothing is hit (only for an origin outside C).
   std::optional<RayHit> shoot(const Vec2& origin, double angle) const;
+  // The same along `unit` (= direction(angle), unit length), for a caller that has it.
+  std::optional<RayHit> shoot(const Vec2& origin, const Vec2& unit) const;
 
   // Indices of primitives whose bounding boxes meet the axis-aligned box [lo, hi].
   void primitives_near(const Vec2& lo, const Vec2& hi, std::vector<PrimitiveRef>& out) const;

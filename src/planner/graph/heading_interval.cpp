@@ -25,7 +25,7 @@ std::optional<AngleInterval> intersect(const AngleInterval& i, const AngleInterv
 }
 
 std::optional<AngleInterval> landing_actions(const Vec2& p, const Vec2& q, const Vec2& a,
-                                             const Vec2& b, const Vec2& inward, double theta_max,
+                                             const Vec2& b, double inward_angle, double theta_max,
                                              double margin) {
   const auto from_q = directions_to(q, a, b);  // u - theta_max must lie here
   if (!from_q) return std::nullopt;
@@ -37,7 +37,7 @@ std::optional<AngleInterval> landing_actions(const Vec2& p, const Vec2& q, const
   // Both extremal headings into C: u in (angle(inward) - pi/2 + theta, ... + pi/2 - theta).
   const double into = std::numbers::pi - 2.0 * (theta_max + margin);
   if (into <= 0.0) return std::nullopt;
-  return intersect(*u, {angle_of(inward) - std::numbers::pi / 2 + theta_max + margin, into});
+  return intersect(*u, {inward_angle - std::numbers::pi / 2 + theta_max + margin, into});
 }
 
 }  // namespace surecover

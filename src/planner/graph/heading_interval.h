@@ -24,10 +24,10 @@ std::optional<AngleInterval> intersect(const AngleInterval& i, const AngleInterv
 
 // The actions u for which both extremal rays (q at u - theta_max, p at u + theta_max)
 // point into the target segment [a, b], ignoring obstacles, intersected with the actions
-// whose extremal headings point into C from a face of direction `face_dir` (unit), with
-// `margin` radians to spare on each side. nullopt when empty.
+// whose extremal headings point into C from a face whose inward normal has angle
+// `inward_angle` (radians), with `margin` radians to spare on each side. nullopt when empty.
 std::optional<AngleInterval> landing_actions(const Vec2& p, const Vec2& q, const Vec2& a,
-                                             const Vec2& b, const Vec2& inward, double theta_max,
+                                             const Vec2& b, double inward_angle, double theta_max,
                                              double margin);
 
 }  // namespace surecover

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <limits>
 #include <numbers>
 #include <thread>
@@ -60,6 +61,7 @@ std::vector<Edge> SegmentGraph::edges_to(const RayShooter& rays, const StateSegm
   const double spread = std::max(0.0, 2.0 * theta_max - kSpreadSlack);
   const double cos_spread = std::cos(spread);
   const double sin_spread = std::sin(spread);
+  const double inward_angle = angle_of(from.inward);
   std::size_t k = 0;
   while (k < targets.size()) {
     const std::size_t g = static_cast<std::size_t>(nodes_[targets[k]].face);
@@ -76,7 +78,7 @@ std::vector<Edge> SegmentGraph::edges_to(const RayShooter& rays, const StateSegm
       continue;
     const Vec2 gdir = face.unit();
     if (cross(gdir, from.p - face.a) <= tol || cross(gdir, from.q - face.a) <= tol) continue;
-    if (!landing_actions(from.p, from.q, face.a, face.b, from.inward, theta_max, kHeadingMargin))
+    if (!landing_actions(from.p, from.q, face.a, face.b, inward_angle, theta_max, kHeadingMargin))
       continue;
     for (const std::size_t j : on_face) {
       const Node& target = nodes_[j];
@@ -89,7 +91,7 @@ std::vector<Edge> SegmentGraph::edges_to(const RayShooter& rays, const StateSegm
           !subtends_at_least(from.q, a, b, cos_spread, sin_spread))
         continue;
       const auto interval =
-          landing_actions(from.p, from.q, target.p, target.q, from.inward, theta_max, kHeadingMargin);
+          landing_actions(from.p, from.q, target.p, target.q, inward_angle, theta_max, kHeadingMargin);
       if (!interval) continue;
       const double u = wrap_angle(interval->middle());
       const auto next = next_possible_states(rays, from, u, theta_max);
@@ -112,8 +114,7 @@ double SegmentGraph::candidate_pad(const ConfigurationSpace& cspace) {
 }
 
 void SegmentGraph::add_nodes_meeting(std::size_t face, double lo, double hi, double pad,
-                                     std::vector<std::size_t>& found, std::vector<std::uint64_t>& seen,
-                                     std::uint64_t stamp) const {
+                                     std::vector<std::uint64_t>& found) const {
   for (std::size_t r = face_runs_[face]; r < face_runs_[face + 1]; ++r) {
     const Run& run = runs_[r];
     const auto run_end = by_start_.begin() + static_cast<std::ptrdiff_t>(run.end);
@@ -124,10 +125,7 @@ void SegmentGraph::add_nodes_meeting(std::size_t face, double lo, double hi, dou
     for (; it != run_end; ++it) {
       const Node& n = nodes_[*it];
       if (n.start > hi + pad) break;
-      if (seen[*it] != stamp && n.start + (n.q - n.p).norm() + pad >= lo) {
-        seen[*it] = stamp;
-        found.push_back(*it);
-      }
+      if (n.start + (n.q - n.p).norm() + pad >= lo) found[*it >> 6] |= std::uint64_t{1} << (*it & 63);
     }
   }
 }
@@ -138,12 +136,9 @@ std::vector<std::size_t> SegmentGraph::reachable_candidates(const RayShooter& ra
   const double pad = candidate_pad(cs);
   const Vec2 middle = 0.5 * (from.p + from.q);
   const double base = angle_of(from.inward);
-  std::vector<std::size_t> found;
-  // seen[j] == stamp: node j is already in `found` (a new stamp per call, never reset).
-  thread_local std::vector<std::uint64_t> seen;
-  thread_local std::uint64_t stamp = 0;
-  if (seen.size() < nodes_.size()) seen.resize(nodes_.size(), 0);
-  ++stamp;
+  // Bit j: node j is a candidate (all clear between calls).
+  thread_local std::vector<std::uint64_t> found;
+  found.assign((nodes_.size() + 63) / 64, 0);
   // Faces hit by consecutive rays, with the range of arc lengths hit on each: the nodes
   // meeting the range hold every hit point of those rays (and perhaps a few more).
   struct Window {
@@ -158,7 +153,7 @@ std::vector<std::size_t> SegmentGraph::reachable_candidates(const RayShooter& ra
         ++w;
         continue;
       }
-      add_nodes_meeting(open[w].face, open[w].lo, open[w].hi, pad, found, seen, stamp);
+      add_nodes_meeting(open[w].face, open[w].lo, open[w].hi, pad, found);
       open[w] = open.back();
       open.pop_back();
     }
@@ -192,8 +187,11 @@ std::vector<std::size_t> SegmentGraph::reachable_candidates(const RayShooter& ra
     flush_older_than(i);
   }
   flush_older_than(std::numeric_limits<int>::max());
-  std::sort(found.begin(), found.end());
-  return found;
+  std::vector<std::size_t> candidates;  // in increasing order
+  for (std::size_t w = 0; w < found.size(); ++w)
+    for (std::uint64_t bits = found[w]; bits != 0; bits &= bits - 1)
+      candidates.push_back(64 * w + static_cast<std::size_t>(std::countr_zero(bits)));
+  return candidates;
 }
 
 void SegmentGraph::index_candidates(const RayShooter& rays) {

@@ -81,8 +81,8 @@ class SegmentGraph {
   void index_candidates(const RayShooter& rays);
   static double candidate_pad(const ConfigurationSpace& cspace);
   // Appends (once, by `seen`) the nodes of `face` meeting arc lengths [lo - pad, hi + pad].
-  void add_nodes_meeting(std::size_t face, double lo, double hi, double pad, std::vector<std::size_t>& found,
-                         std::vector<std::uint64_t>& seen, std::uint64_t stamp) const;
+  // Sets the bit (in `found`, one per node) of every node of `face` meeting [lo - pad, hi + pad].
+  void add_nodes_meeting(std::size_t face, double lo, double hi, double pad, std::vector<std::uint64_t>& found) const;
 
   std::vector<Node> nodes_;
   std::vector<Edge> edges_;

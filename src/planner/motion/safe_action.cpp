@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 namespace surecover {
@@ -16,8 +17,18 @@ struct HalfPlane {
   bool contains(const Vec2& x) const { return n.dot(x) >= c; }
 };
 
-std::vector<HalfPlane> shrunk_half_planes(const Vec2* corners, int count, double margin) {
-  std::vector<HalfPlane> planes;
+// At most four: region_is_clear takes 3 or 4 corners.
+struct HalfPlanes {
+  std::array<HalfPlane, 4> planes;
+  std::size_t count = 0;
+  const HalfPlane* begin() const { return planes.data(); }
+  const HalfPlane* end() const { return planes.data() + count; }
+  std::size_t size() const { return count; }
+  const HalfPlane& operator[](std::size_t i) const { return planes[i]; }
+};
+
+HalfPlanes shrunk_half_planes(const Vec2* corners, int count, double margin) {
+  HalfPlanes planes;
   for (int i = 0; i < count; ++i) {
     const Vec2& a = corners[i];
     const Vec2& b = corners[(i + 1) % count];
@@ -25,17 +36,17 @@ std::vector<HalfPlane> shrunk_half_planes(const Vec2* corners, int count, double
     const double len = e.norm();
     if (len <= margin) continue;  // a degenerate side (p == q) bounds nothing
     const Vec2 n = left_normal(e) / len;
-    planes.push_back({n, n.dot(a) + margin});
+    planes.planes[planes.count++] = {n, n.dot(a) + margin};
   }
   return planes;
 }
 
-bool inside(const std::vector<HalfPlane>& planes, const Vec2& x) {
+bool inside(const HalfPlanes& planes, const Vec2& x) {
   return std::all_of(planes.begin(), planes.end(), [&](const HalfPlane& h) { return h.contains(x); });
 }
 
 // Cyrus-Beck: does segment [a, b] meet the intersection of the half-planes?
-bool segment_meets(const std::vector<HalfPlane>& planes, const Vec2& a, const Vec2& b) {
+bool segment_meets(const HalfPlanes& planes, const Vec2& a, const Vec2& b) {
   double t0 = 0.0;
   double t1 = 1.0;
   const Vec2 d = b - a;
@@ -56,7 +67,7 @@ bool segment_meets(const std::vector<HalfPlane>& planes, const Vec2& a, const Ve
 
 // Does the arc meet the intersection of the half-planes (a convex polygon)? Either an end
 // point is inside, or the arc crosses one of the polygon's sides.
-bool arc_meets(const std::vector<HalfPlane>& planes, const Arc& arc) {
+bool arc_meets(const HalfPlanes& planes, const Arc& arc) {
   if (inside(planes, arc.first()) || inside(planes, arc.last())) return true;
   // Intersect the circle with each boundary line, keep points inside all other planes.
   for (std::size_t i = 0; i < planes.size(); ++i) {
@@ -82,7 +93,8 @@ bool arc_meets(const std::vector<HalfPlane>& planes, const Arc& arc) {
 
 bool region_is_clear(const RayShooter& rays, const Vec2* corners, int count, double margin,
                      int skip_a, int skip_b) {
-  const std::vector<HalfPlane> planes = shrunk_half_planes(corners, count, margin);
+  if (count < 3 || count > 4) throw std::invalid_argument("region_is_clear: 3 or 4 corners");
+  const HalfPlanes planes = shrunk_half_planes(corners, count, margin);
   if (planes.size() < 3) return true;  // degenerate polygon: no interior to meet
   Vec2 lo = corners[0];
   Vec2 hi = corners[0];
@@ -112,15 +124,16 @@ std::optional<Transition> next_possible_states(const RayShooter& rays, const Sta
   const double hi_heading = u + theta_max;
   // Both extremal headings (and so all between) must point strictly into C.
   constexpr double kMinSine = 1e-9;
-  if (direction(lo_heading).dot(from.inward) <= kMinSine ||
-      direction(hi_heading).dot(from.inward) <= kMinSine)
+  const Vec2 lo_direction = direction(lo_heading);
+  const Vec2 hi_direction = direction(hi_heading);
+  if (lo_direction.dot(from.inward) <= kMinSine || hi_direction.dot(from.inward) <= kMinSine)
     return std::nullopt;
 
   // The second ray only when the first lands on a face it could share (most unsafe actions
   // toward an occluded target end here, at one ray instead of two).
-  const auto hit_p = rays.shoot(from.q, lo_heading);
+  const auto hit_p = rays.shoot(from.q, lo_direction);
   if (!hit_p || !hit_p->primitive.is_face() || hit_p->primitive.index == from.face) return std::nullopt;
-  const auto hit_q = rays.shoot(from.p, hi_heading);
+  const auto hit_q = rays.shoot(from.p, hi_direction);
   if (!hit_q || !(hit_p->primitive == hit_q->primitive)) return std::nullopt;
   const int face = hit_p->primitive.index;
 

@@ -340,19 +340,22 @@ class ComponentWalker {
     };
     // Deadheading travels a sparse network: from each node every relaxation and its
     // kTravelArcs cheapest edges, when that keeps the component strongly connected;
-    // otherwise every arc.
-    std::vector<std::vector<std::size_t>> out(nodes.size());
-    for (const std::size_t a : arcs) out[static_cast<std::size_t>(local(route.arcs[a].tail))].push_back(a);
+    // otherwise every arc. Each node's arcs, cheapest first: (cost, arc).
+    std::vector<std::vector<std::pair<long long, std::size_t>>> out(nodes.size());
+    for (const std::size_t a : arcs) out[static_cast<std::size_t>(local(route.arcs[a].tail))].push_back({cost(a), a});
+    for (auto& from : out)
+      std::stable_sort(from.begin(), from.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
     for (const bool sparse : {true, false}) {
       arcs_of_.clear();
-      for (auto& from : out) {
-        std::stable_sort(from.begin(), from.end(), [&](std::size_t a, std::size_t b) { return cost(a) < cost(b); });
-        std::size_t edges = 0;
-        for (const std::size_t a : from)
-          if (!sparse || route.arcs[a].edge < 0 || edges++ < kTravelArcs) arcs_of_.push_back(a);
-      }
       lemon_arcs_.clear();
-      for (const std::size_t a : arcs_of_) lemon_arcs_.push_back({local(route.arcs[a].tail), local(route.arcs[a].head), cost(a)});
+      for (const auto& from : out) {
+        std::size_t edges = 0;
+        for (const auto& [c, a] : from)
+          if (!sparse || route.arcs[a].edge < 0 || edges++ < kTravelArcs) {
+            arcs_of_.push_back(a);
+            lemon_arcs_.push_back({local(route.arcs[a].tail), local(route.arcs[a].head), c});
+          }
+      }
       int count = 0;
       lemon_graphs::strong_components(static_cast<int>(nodes.size()), lemon_arcs_, &count);
       if (count <= 1) break;

@@ -63,6 +63,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Case{"maps/small/square.yaml", 1.0}, Case{"maps/small/l_shape.yaml", 2.0},
                       Case{"maps/small/room_with_hole.yaml", 1.5},
                       Case{"maps/small/two_rooms_door.yaml", 1.0},
+                      Case{"maps/small/tight_side_door.yaml", 1.0},
+                      Case{"maps/small/doors_in_line.yaml", 0.5},
                       Case{"maps/small/tiny_faces.yaml", 3.0},
                       Case{"maps/small/hole_touching_wall.yaml", 1.0},
                       Case{"maps/small/narrow_passage.yaml", 1.0},

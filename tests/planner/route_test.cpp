@@ -159,6 +159,29 @@ TEST(TourRouter, ADoorBetweenTwoRoomsIsPassed) {
   EXPECT_EQ(sim::validate_plan(testing::claimed_plan(map.environment, options, r), v).violation_count, 0);
 }
 
+// A door 0.65 m wide beside the rooms' common side wall (0.05 m of C across, 0.65 m long:
+// room-32-32-4's side doors): at 1 degree the robot slides along the side wall into it
+// from within 0.78 m (2 (d + 0.65) tan 1 deg <= 0.05). The plan must cover most of the
+// upper room, starting in the lower one, with no violation in the simulator.
+TEST(TourRouter, ATightDoorBesideASideWallIsPassed) {
+  const io::MapFile map = io::read_map(testing::repo_path("maps/small/tight_side_door.yaml"));
+  PlannerOptions options = options_at(1.0, RouterKind::kTour);
+  options.start = map.start;
+  const PlanResult r = plan_coverage(map.environment, options);
+  int lower = 0, upper = 0, samples = 0;  // sample points of each room's inner 1.55 x 1.55 m in the CCR
+  for (double x = 0.2; x < 1.75; x += 0.1)
+    for (double y = 0.2; y < 1.75; y += 0.1, ++samples) {
+      lower += inside(r.ccr, Vec2(x, y));
+      upper += inside(r.ccr, Vec2(x, y + 2.6));
+    }
+  EXPECT_GT(lower, samples * 3 / 4);
+  EXPECT_GT(upper, samples * 3 / 4) << "the door is not passed: " << upper << " of " << samples << " points";
+  sim::ValidationOptions v;
+  v.random_trials = 10;
+  v.region_points = 300;
+  EXPECT_EQ(sim::validate_plan(testing::claimed_plan(map.environment, options, r), v).violation_count, 0);
+}
+
 TEST(TourRouter, AStartWhoseComponentsAreSingleNodesStillMoves) {
   // The depot at 3 degrees from configs/real-maps.yaml's start: every node holding the
   // start is a strongly connected component of one node, and no component the start

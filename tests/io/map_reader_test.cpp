@@ -85,6 +85,8 @@ const std::map<std::string, std::pair<double, std::size_t>> kValidMaps = {
     {"maps/small/too_narrow.yaml", {2.5, 0}},
     {"maps/small/tiny_faces.yaml", {11.97875, 0}},
     {"maps/small/two_rooms_door.yaml", {18.24, 0}},
+    {"maps/small/tight_side_door.yaml", {1.95 * 4.55 - 1.3 * 0.65, 0}},
+    {"maps/small/doors_in_line.yaml", {1.95 * 7.15 - 2 * 1.3 * 0.65, 0}},
 };
 
 TEST(MapReader, EveryValidMapLoadsWithItsArea) {

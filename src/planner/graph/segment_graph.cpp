@@ -136,7 +136,7 @@ std::vector<std::size_t> SegmentGraph::reachable_candidates(const RayShooter& ra
   const double pad = candidate_pad(cs);
   const Vec2 middle = 0.5 * (from.p + from.q);
   const double base = angle_of(from.inward);
-  // Bit j: node j is a candidate (all clear between calls).
+  // Bit j: node j is a candidate (cleared at every call).
   thread_local std::vector<std::uint64_t> found;
   found.assign((nodes_.size() + 63) / 64, 0);
   // Faces hit by consecutive rays, with the range of arc lengths hit on each: the nodes

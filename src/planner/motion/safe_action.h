@@ -37,7 +37,8 @@ std::optional<Transition> next_possible_states(const RayShooter& rays, const Sta
                                                double u, double theta_max);
 
 // True when the convex polygon `corners` (counter-clockwise, 3 or 4 points) shrunk by
-// `margin` metres meets no primitive of dC other than `skip_a` and `skip_b` faces.
+// `margin` metres meets no primitive of dC other than `skip_a` and `skip_b` faces. Throws
+// std::invalid_argument for any other number of corners.
 bool region_is_clear(const RayShooter& rays, const Vec2* corners, int count, double margin,
                      int skip_a, int skip_b);
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <stdexcept>
 
 namespace surecover {
 namespace {
@@ -72,6 +73,19 @@ TEST(SafeAction, AnObstacleInsideTheSweptQuadrilateralIsUnsafe) {
   // Without the pillar the same step is safe.
   const World open(room(10, 10));
   EXPECT_TRUE(next_possible_states(open.rays, open.bottom(3.0, 7.0), std::numbers::pi / 2, 0.5 * kDeg));
+}
+
+TEST(SafeAction, ClearRegionsAreTrianglesOrQuadrilaterals) {
+  Polygon p = room(10, 10);
+  p.holes.push_back({{4.9, 5}, {5.1, 5}, {5.1, 5.2}, {4.9, 5.2}});
+  const World w(p);
+  const Vec2 around[] = {{1, 1}, {9, 1}, {9, 9}, {1, 9}, {0.5, 5}};  // counter-clockwise, the pillar inside
+  const Vec2 beside[] = {{1, 1}, {3, 1}, {3, 3}, {1, 3}};
+  EXPECT_FALSE(region_is_clear(w.rays, around, 4, 1e-9, -1, -1));
+  EXPECT_TRUE(region_is_clear(w.rays, beside, 4, 1e-9, -1, -1));
+  EXPECT_TRUE(region_is_clear(w.rays, beside, 3, 1e-9, -1, -1));
+  EXPECT_THROW(region_is_clear(w.rays, around, 5, 1e-9, -1, -1), std::invalid_argument);
+  EXPECT_THROW(region_is_clear(w.rays, around, 2, 1e-9, -1, -1), std::invalid_argument);
 }
 
 TEST(SafeAction, HeadingsOutOfCAreUnsafe) {

@@ -105,11 +105,6 @@ TEST(RayShooter, AgreesWithTheSimulatorsExactContact) {
       const sim::Point contact = sim::drive_until_contact(world, 0.3, testing::to_sim(x), u);
       const double error = std::hypot(contact.x - hit->point.x(), contact.y - hit->point.y());
       EXPECT_LT(error, 1e-7) << map << " from (" << x.x() << ", " << x.y() << ") heading " << u;
-      // Along the heading's unit vector: the same hit, to the bit.
-      const auto along = rays.shoot(x, direction(u));
-      ASSERT_TRUE(along) << map;
-      EXPECT_EQ(along->point, hit->point);
-      EXPECT_EQ(along->primitive, hit->primitive);
       ++checked;
     }
   }

@@ -80,7 +80,6 @@ class SegmentGraph {
   // candidate pad: a superset of the faces a ray's hit point can be that close to).
   void index_candidates(const RayShooter& rays);
   static double candidate_pad(const ConfigurationSpace& cspace);
-  // Appends (once, by `seen`) the nodes of `face` meeting arc lengths [lo - pad, hi + pad].
   // Sets the bit (in `found`, one per node) of every node of `face` meeting [lo - pad, hi + pad].
   void add_nodes_meeting(std::size_t face, double lo, double hi, double pad, std::vector<std::uint64_t>& found) const;
 

@@ -22,11 +22,13 @@
 namespace surecover::render {
 namespace {
 
-// A step's possible-state segments, bit for bit: equal keys have equal regions.
-using StepKey = std::array<double, 8>;
+// A step's possible-state segments, bit for bit, and whether they are sub-arcs: equal keys
+// have equal regions.
+using StepKey = std::array<double, 10>;
 
 StepKey key_of(const SavedStep& s) {
-  return {s.from_p.x(), s.from_p.y(), s.from_q.x(), s.from_q.y(), s.to_p.x(), s.to_p.y(), s.to_q.x(), s.to_q.y()};
+  return {s.from_p.x(), s.from_p.y(), s.from_q.x(), s.from_q.y(), s.to_p.x(), s.to_p.y(), s.to_q.x(), s.to_q.y(),
+          s.from_arc_centre ? 1.0 : 0.0, s.to_arc_centre ? 1.0 : 0.0};
 }
 
 // Bounding box (lo, hi) of a ring.
@@ -69,14 +71,16 @@ CoverageProgression::CoverageProgression(const SavedPlan& plan, int threads) : t
     if (inserted) distinct.push_back(&s);
   }
 
-  // Theorem-1 polygons with the planner's radius (planner.h: kRegionMarginPerSize).
-  const double region_rho = plan.robot_radius - kRegionMarginPerSize * environment->scale();
+  // Theorem-1 polygons with the planner's radius (planner.h: kRegionMarginPerSize; less a
+  // sub-arc's sagitta, SavedStep::region_radius).
+  const double margin = kRegionMarginPerSize * environment->scale();
   regions_.resize(distinct.size());
   std::atomic<std::size_t> next{0};
   const auto work = [&] {
     for (std::size_t i = next++; i < distinct.size(); i = next++) {
       const SavedStep& s = *distinct[i];
-      regions_[i] = certainly_covered(s.from_p, s.from_q, s.to_p, s.to_q, region_rho, plan.points_per_circle);
+      regions_[i] = certainly_covered(s.from_p, s.from_q, s.to_p, s.to_q, s.region_radius(plan.robot_radius) - margin,
+                                      plan.points_per_circle);
     }
   };
   std::vector<std::thread> pool;

@@ -4,6 +4,7 @@
 #include "io/atomic_file.h"
 #include "io/input_error.h"
 #include "io/wkt.h"
+#include "planner/coverage/step_region.h"
 
 #include <nlohmann/json.hpp>
 
@@ -48,10 +49,17 @@ SavedStep step_of(const json& s, std::size_t index, const fs::path& file) {
   step.u_deg = s["u_deg"].get<double>();
   segment(s["from"], file, (where + ".from").c_str(), step.from_p, step.from_q);
   segment(s["to"], file, (where + ".to").c_str(), step.to_p, step.to_q);
+  if (s.contains("from_arc_centre")) step.from_arc_centre = point(s["from_arc_centre"], file, (where + ".from_arc_centre").c_str());
+  if (s.contains("to_arc_centre")) step.to_arc_centre = point(s["to_arc_centre"], file, (where + ".to_arc_centre").c_str());
   return step;
 }
 
 }  // namespace
+
+double SavedStep::region_radius(double rho) const {
+  return arc_step_radius(rho, (from_q - from_p).norm(), from_arc_centre.has_value(), (to_q - to_p).norm(),
+                         to_arc_centre.has_value());
+}
 
 SavedPlan read_saved_plan(const fs::path& run_dir) {
   const fs::path file = run_dir / "plan.json";

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <string>
+#include <optional>
 #include <vector>
 
 namespace surecover::render {
@@ -16,6 +17,12 @@ struct SavedStep {
   double u_deg = 0.0;      // commanded heading, degrees counter-clockwise from +x, [0, 360)
   Vec2 from_p, from_q;     // possible states before the step (a point for a known start)
   Vec2 to_p, to_q;         // possible states after it
+  // from_arc_centre / to_arc_centre: the states are then a sub-arc about this point (the
+  // robot touching a corner of W), not the segment.
+  std::optional<Vec2> from_arc_centre, to_arc_centre;
+  // The radius (metres) of the step's Theorem-1 region for a robot of radius rho: rho, less
+  // the larger sagitta of a sub-arc's chord (planner/coverage/step_region.h).
+  double region_radius(double rho) const;
 };
 
 struct SavedPlan {

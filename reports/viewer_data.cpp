@@ -83,6 +83,10 @@ ViewerData viewer_data(const render::SavedPlan& plan, render::CoverageProgressio
   std::map<Segment, std::size_t> segment_index;
   std::map<std::array<std::size_t, 3>, std::size_t> move_index;
   json segments = json::array(), moves = json::array(), step_moves = json::array(), new_steps = json::array();
+  // Per move, how much smaller than region_radius its region's radius is (a sub-arc's
+  // sagitta, SavedStep::region_radius), in hundredths of a unit rounded up; 0 for most.
+  json move_shrink = json::array();
+  bool any_arc = false;
   const auto segment_of = [&](const Vec2& a, const Vec2& b) {
     const Segment s{q.x(a.x()), q.y(a.y()), q.x(b.x()), q.y(b.y())};
     const auto [it, inserted] = segment_index.emplace(s, segment_index.size());
@@ -100,6 +104,8 @@ ViewerData viewer_data(const render::SavedPlan& plan, render::CoverageProgressio
       moves.push_back(from);
       moves.push_back(to);
       moves.push_back(u);
+      move_shrink.push_back(static_cast<long>(std::ceil((plan.robot_radius - s.region_radius(plan.robot_radius)) / unit * 100.0)));
+      any_arc = any_arc || s.from_arc_centre || s.to_arc_centre;
     }
     step_moves.push_back(it->second);
     // Steps whose region is new (the first with their segments), as gaps from the last.
@@ -110,6 +116,7 @@ ViewerData viewer_data(const render::SavedPlan& plan, render::CoverageProgressio
   }
   data["segments"] = std::move(segments);
   data["moves"] = std::move(moves);
+  if (any_arc) data["move_shrink"] = std::move(move_shrink);
   data["step_moves"] = std::move(step_moves);
   data["new_steps"] = std::move(new_steps);
   // Plan length after each step in centimetres, as differences of the rounded totals (no

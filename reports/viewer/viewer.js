@@ -148,7 +148,8 @@
     return {
       p: [segments[f], segments[f + 1]], q: [segments[f + 2], segments[f + 3]],
       p2: [segments[t], segments[t + 1]], q2: [segments[t + 2], segments[t + 3]],
-      u: moves[3 * m + 2] / 100
+      u: moves[3 * m + 2] / 100,
+      r: data.region_radius - (data.move_shrink ? data.move_shrink[m] / 100 : 0)
     };
   }
   function stadium(c, a, b, r) {
@@ -160,7 +161,7 @@
   }
   // Theorem 1: the points within rho of all four corner segments of the step.
   function fillRegion(c, s, fill) {
-    var r = data.region_radius;
+    var r = s.r;
     c.save();
     stadium(c, s.p, s.q2, r); c.clip();
     stadium(c, s.q, s.p2, r); c.clip();

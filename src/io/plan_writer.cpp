@@ -50,9 +50,12 @@ std::string dump(const json& j, int indent) {
 }
 
 json step_to_json(const PlanStep& s) {
-  return {{"u_deg", heading_degrees(s.u)},
-          {"from", json::array({point(s.from_p), point(s.from_q)})},
-          {"to", json::array({point(s.to_p), point(s.to_q)})}};
+  json j = {{"u_deg", heading_degrees(s.u)},
+            {"from", json::array({point(s.from_p), point(s.from_q)})},
+            {"to", json::array({point(s.to_p), point(s.to_q)})}};
+  if (s.from_arc_centre) j["from_arc_centre"] = point(*s.from_arc_centre);
+  if (s.to_arc_centre) j["to_arc_centre"] = point(*s.to_arc_centre);
+  return j;
 }
 
 // plan.json without its steps ("steps" is an empty array).
@@ -91,6 +94,7 @@ json plan_header_json(const std::string& map_name, const Environment& environmen
                  {"face_nodes", result.graph_report.face_nodes},
                  {"corner_nodes", result.graph_report.corner_nodes},
                  {"landing_nodes", result.graph_report.landing_nodes},
+                 {"arc_nodes", result.graph_report.arc_nodes},
                  {"landing_rounds", result.graph_report.landing_rounds},
                  {"start_node", result.start_node},
                  {"start_component_nodes", result.start_component_nodes},

@@ -317,9 +317,33 @@ void check_coverage(const std::vector<Point>& path, const std::vector<Point>& po
 }
 
 // Records how far `position` is from the predicted segment and a violation if beyond tolerance.
-void check_position(Point position, const Segment& predicted, double tolerance, int trial,
+// Distance from x to the shorter arc from p to q of the circle about `centre` of `radius`.
+double distance_to_arc(Point x, Point p, Point q, Point centre, double radius) {
+  const double ex = q.x - p.x;
+  const double ey = q.y - p.y;
+  const double chord = std::hypot(ex, ey);
+  const double dx = x.x - centre.x;
+  const double dy = x.y - centre.y;
+  const double r = std::hypot(dx, dy);
+  const double to_ends = std::min(std::hypot(x.x - p.x, x.y - p.y), std::hypot(x.x - q.x, x.y - q.y));
+  if (chord == 0.0 || r == 0.0) return to_ends;
+  // The shorter arc holds the directions from the centre between those to p and to q: x's
+  // direction is there when its projection from the centre crosses the chord.
+  const double px = p.x - centre.x, py = p.y - centre.y, qx = q.x - centre.x, qy = q.y - centre.y;
+  const double c_pq = px * qy - py * qx;
+  const double c_px = px * dy - py * dx;
+  const double c_xq = dx * qy - dy * qx;
+  const bool between = (c_pq >= 0.0) ? (c_px >= 0.0 && c_xq >= 0.0) : (c_px <= 0.0 && c_xq <= 0.0);
+  const bool same_side = px * dx + py * dy > 0.0 || qx * dx + qy * dy > 0.0;
+  if (between && same_side) return std::abs(r - radius);
+  return to_ends;
+}
+
+void check_position(Point position, const Segment& predicted, double radius, double tolerance, int trial,
                     int step, ValidationReport& report, ViolationLog& log) {
-  const double error = distance_to_segment(position, predicted.p, predicted.q);
+  const double error = predicted.arc_centre
+                           ? distance_to_arc(position, predicted.p, predicted.q, *predicted.arc_centre, radius)
+                           : distance_to_segment(position, predicted.p, predicted.q);
   report.worst_position_error = std::max(report.worst_position_error, error);
   if (error > tolerance) log.add(Violation{"position", trial, step, position, error - tolerance});
 }
@@ -363,7 +387,7 @@ ValidationReport validate_plan(const ClaimedPlan& plan, const ValidationOptions&
       const PlanStep& step = plan.steps[k];
       const int step_index = static_cast<int>(k);
       const double theta = disturbance(policies[trial_index], step_index, plan.theta_max, disturbance_rng);
-      check_position(path.back(), step.from, options.position_tolerance, trial, step_index, report, log);
+      check_position(path.back(), step.from, plan.radius, options.position_tolerance, trial, step_index, report, log);
       Point next;
       try {
         next = contacts.drive_until_contact(path.back(), step.heading + theta);
@@ -371,7 +395,7 @@ ValidationReport validate_plan(const ClaimedPlan& plan, const ValidationOptions&
         throw std::runtime_error("validate_plan: trial " + std::to_string(trial) + " step " +
                                  std::to_string(step_index) + ": " + error.what());
       }
-      check_position(next, step.to, options.position_tolerance, trial, step_index, report, log);
+      check_position(next, step.to, plan.radius, options.position_tolerance, trial, step_index, report, log);
       path.push_back(next);
       ++report.steps_simulated;
     }

@@ -7,14 +7,18 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace surecover::sim {
 
+// Possible states: the segment [p, q], or with `arc_centre` the shorter arc from p to q of
+// the circle about it of radius ClaimedPlan::radius (the robot touching a corner of W).
 struct Segment {
   Point p;
   Point q;
+  std::optional<Point> arc_centre;
 };
 
 struct PlanStep {

@@ -67,9 +67,13 @@ sim::ClaimedPlan parse_claimed_plan(const std::string& plan_json, const std::str
     plan.radius = j.at("robot_radius").get<double>();
     plan.theta_max = j.at("theta_max_deg").get<double>() * std::numbers::pi / 180.0;
     plan.start = point(j.at("start"));
-    for (const auto& s : j.at("steps"))
-      plan.steps.push_back({s.at("u_deg").get<double>() * std::numbers::pi / 180.0, segment(s.at("from")),
-                            segment(s.at("to"))});
+    for (const auto& s : j.at("steps")) {
+      sim::PlanStep step{s.at("u_deg").get<double>() * std::numbers::pi / 180.0, segment(s.at("from")),
+                         segment(s.at("to"))};
+      if (s.contains("from_arc_centre")) step.from.arc_centre = point(s.at("from_arc_centre"));
+      if (s.contains("to_arc_centre")) step.to.arc_centre = point(s.at("to_arc_centre"));
+      plan.steps.push_back(step);
+    }
   } catch (const std::exception& e) {
     throw io::InputError(plan_origin + ": not a readable plan: " + io::one_line(e.what()));
   }

@@ -262,6 +262,19 @@ TEST(PlanWriterFormat, HeadingsAreInZeroTo360) {
   EXPECT_EQ(j["steps"][0]["to"], json::parse("[[1.7, 0.3], [1.7, 0.3]]"));
 }
 
+TEST(PlanWriterFormat, StatesOnArcsNameTheArcsCentre) {
+  PlanResult r = tiny_result();
+  r.steps.push_back({0.5, {0.3, 0.3}, {0.3, 0.3}, {1.0, 1.7}, {1.1, 1.6}});
+  r.steps.back().to_arc_centre = Vec2(1.2, 1.9);
+  r.steps.push_back({4.0, {1.0, 1.7}, {1.1, 1.6}, {1.7, 0.3}, {1.7, 0.3}});
+  r.steps.back().from_arc_centre = Vec2(1.2, 1.9);
+  const auto j = io::plan_to_json("t", tiny_environment(), PlannerOptions{}, r);
+  EXPECT_EQ(j["steps"][0]["to_arc_centre"], json::parse("[1.2, 1.9]"));
+  EXPECT_FALSE(j["steps"][0].contains("from_arc_centre"));
+  EXPECT_EQ(j["steps"][1]["from_arc_centre"], json::parse("[1.2, 1.9]"));
+  EXPECT_FALSE(j["steps"][1].contains("to_arc_centre"));
+}
+
 TEST(PlanWriterFormat, GeoJsonOfRegions) {
   const auto empty = io::region_to_geojson({}, "e", 1.0);
   EXPECT_EQ(empty["features"][0]["geometry"]["type"], "MultiPolygon");

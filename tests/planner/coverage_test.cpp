@@ -1,5 +1,6 @@
 // Purpose: Theorem 1 regions against brute-force sampled trajectories, inscribed stadia,
 // the coverage grid and the Theorem-2 envelope (planner/coverage/).
+#include "planner/plan/edge_regions.h"
 #include "planner/coverage/certainly_covered.h"
 #include "planner/coverage/coverage_counts.h"
 #include "planner/coverage/coverage_grid.h"
@@ -18,6 +19,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <string>
 
 namespace surecover {
 namespace {
@@ -413,6 +415,37 @@ TEST(Envelope, ContainsExactlyThePointsWithinReachOfTheWalls) {
   // A small map is entirely within reach at 1 degree.
   const Environment sq = io::read_map(testing::repo_path("maps/small/square.yaml")).environment;
   EXPECT_NEAR(area(coverage_envelope(sq, 0.3, 1 * kDeg, 256)), 16.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace surecover
+
+namespace surecover {
+namespace {
+
+TEST(RegionUnion, AOneUnitTurnBackIsMergedAway) {
+  // A ring that turns back by about one integer unit of the union's frame (5e-15 m over a
+  // 10 m box) at (5, 5): Boost.Geometry calls that a spike, so the union drops it.
+  Polygon p;
+  p.outer = {{0, 0}, {10, 0}, {10, 10}, {5.0, 5.0}, {5.0 + 6e-15, 5.0 + 1e-16}, {0, 10}};
+  const MultiPolygon u = union_all({MultiPolygon{p}}, 1);
+  ASSERT_EQ(u.size(), 1u);
+  std::string reason;
+  EXPECT_TRUE(boost::geometry::is_valid(bgx::to_boost(u), reason)) << reason;
+  EXPECT_NEAR(area(u), 75.0, 1e-9);
+}
+
+TEST(ArcStepRadius, SubArcsLoseTheirLargerSagitta) {
+  // A chord of 0.3 m on a circle of radius 0.3: sagitta 0.3 - sqrt(0.09 - 0.0225).
+  const double sagitta = 0.3 - std::sqrt(0.09 - 0.0225);
+  EXPECT_DOUBLE_EQ(arc_step_radius(0.3, 0.3, true, 0.1, false), 0.3 - sagitta);
+  EXPECT_DOUBLE_EQ(arc_step_radius(0.3, 0.1, false, 0.3, true), 0.3 - sagitta);
+  EXPECT_DOUBLE_EQ(arc_step_radius(0.3, 0.3, false, 0.3, false), 0.3);
+  EXPECT_NEAR(arc_step_radius(0.3, 0.3, true, 0.06, true), 0.3 - sagitta, 1e-15);
+  EXPECT_DOUBLE_EQ(arc_step_radius(0.3, 0.0, true, 0.0, true), 0.3);  // a point on an arc
+  // A path between two sub-arc states stays within the larger sagitta of a chord path, so
+  // the chords' region with the smaller radius is inside every such path's swept disk.
+  EXPECT_DOUBLE_EQ(arc_step_radius(0.3, 0.6, true, 0.0, false), 0.0);  // a half circle
 }
 
 }  // namespace

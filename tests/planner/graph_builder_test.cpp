@@ -40,19 +40,29 @@ GraphSettings settings(GraphKind kind) {
 
 double length_of(const Vec2& a, const Vec2& b) { return (b - a).norm(); }
 
-// Every edge's landing segment lies on its target node's segment (within 1e-9 m), and its
-// heading is finite.
-void expect_edges_land_in_targets(const SegmentGraph& g, const std::string& what) {
+// Every edge's landing segment lies on its target node's segment, or on a node's sub-arc
+// (within 1e-9 m), and its heading is finite.
+void expect_edges_land_in_targets(const SegmentGraph& g, const ConfigurationSpace& cs, const std::string& what) {
   for (const Edge& e : g.edges()) {
     const Node& t = g.nodes()[static_cast<std::size_t>(e.target)];
-    const Vec2 d = t.q - t.p;
-    const double len = d.norm();
-    ASSERT_GT(len, 0.0) << what;
-    for (const Vec2& x : {e.p, e.q}) {
-      const double along = (x - t.p).dot(d) / len;
-      EXPECT_GE(along, -1e-9) << what;
-      EXPECT_LE(along, len + 1e-9) << what;
-      EXPECT_NEAR(cross(d / len, x - t.p), 0.0, 1e-9) << what;
+    ASSERT_GT(t.length, 0.0) << what;
+    if (g.on_arc(e.target)) {
+      const Arc& arc = cs.arc_of(t.face);
+      for (const Vec2& x : {e.p, e.q}) {
+        EXPECT_NEAR((x - arc.centre).norm(), arc.radius, 1e-9) << what;
+        const double along = arc.arc_length_at(angle_of(x - arc.centre));
+        EXPECT_GE(along, t.start - 1e-9) << what;
+        EXPECT_LE(along, t.start + t.length + 1e-9) << what;
+      }
+    } else {
+      const Vec2 d = t.q - t.p;
+      const double len = d.norm();
+      for (const Vec2& x : {e.p, e.q}) {
+        const double along = (x - t.p).dot(d) / len;
+        EXPECT_GE(along, -1e-9) << what;
+        EXPECT_LE(along, len + 1e-9) << what;
+        EXPECT_NEAR(cross(d / len, x - t.p), 0.0, 1e-9) << what;
+      }
     }
     EXPECT_TRUE(std::isfinite(e.u)) << what;
   }
@@ -70,7 +80,12 @@ TEST(GraphBuilder, AdaptiveGraphKeepsThePapersNodesAndAddsWithinItsBudget) {
   EXPECT_EQ(paper_report.face_nodes + paper_report.corner_nodes + paper_report.landing_nodes, 0u);
   EXPECT_EQ(adaptive_report.layer_nodes, paper.nodes().size());
   EXPECT_GT(adaptive.nodes().size(), paper.nodes().size());
-  EXPECT_LE(static_cast<double>(adaptive.nodes().size()), a.adaptive.node_budget * paper.nodes().size());
+  // Nodes on faces within the budget; nodes on arcs on top of it, at most arc_share of the
+  // landing nodes the budget left room for.
+  const double budget = a.adaptive.node_budget * static_cast<double>(paper.nodes().size());
+  const auto on_faces = static_cast<double>(adaptive.nodes().size() - adaptive_report.arc_nodes);
+  EXPECT_LE(on_faces, budget);
+  EXPECT_LE(static_cast<double>(adaptive_report.arc_nodes), a.adaptive.arc_share * (budget - static_cast<double>(paper.nodes().size())));
   EXPECT_EQ(adaptive_report.layer_nodes + adaptive_report.face_nodes + adaptive_report.corner_nodes +
                 adaptive_report.landing_nodes,
             adaptive.nodes().size());
@@ -82,12 +97,13 @@ TEST(GraphBuilder, AdaptiveGraphKeepsThePapersNodesAndAddsWithinItsBudget) {
     EXPECT_TRUE(std::binary_search(have.begin(), have.end(), std::pair{std::array{n.p.x(), n.p.y(), n.q.x(), n.q.y()}, n.face}))
         << n.p.transpose() << " - " << n.q.transpose();
   EXPECT_GT(adaptive.edges().size(), paper.edges().size());
-  expect_edges_land_in_targets(adaptive, "l_shape adaptive");
+  expect_edges_land_in_targets(adaptive, map.cspace(), "l_shape adaptive");
   // A smaller budget gives fewer nodes.
   a.adaptive.node_budget = 1.5;
-  const SegmentGraph smaller = build_graph(map.rays(), a, 2 * kDeg, 2);
+  GraphReport smaller_report;
+  const SegmentGraph smaller = build_graph(map.rays(), a, 2 * kDeg, 2, &smaller_report);
   EXPECT_LT(smaller.nodes().size(), adaptive.nodes().size());
-  EXPECT_LE(static_cast<double>(smaller.nodes().size()), 1.5 * paper.nodes().size());
+  EXPECT_LE(static_cast<double>(smaller.nodes().size() - smaller_report.arc_nodes), 1.5 * paper.nodes().size());
 }
 
 TEST(GraphBuilder, FacesShorterThanEveryLayerGetSegments) {
@@ -112,7 +128,7 @@ TEST(GraphBuilder, FacesShorterThanEveryLayerGetSegments) {
   GraphReport report;
   const SegmentGraph g = build_graph(map.rays(), settings(GraphKind::kAdaptive), 1 * kDeg, 2, &report);
   EXPECT_GT(report.face_nodes, 0u);
-  expect_edges_land_in_targets(g, "notch");
+  expect_edges_land_in_targets(g, cs, "notch");
 }
 
 TEST(GraphBuilder, CornerSegmentsEndAtTheCorner) {
@@ -138,7 +154,7 @@ TEST(GraphBuilder, DegenerateMapsGiveEdgesInsideTheirTargets) {
     const ConditionedMap map(env, 0.3);
     const SegmentGraph g = build_graph(map.rays(), settings(GraphKind::kAdaptive), 1.5 * kDeg, 2);
     EXPECT_FALSE(g.nodes().empty()) << m;
-    expect_edges_land_in_targets(g, m);
+    expect_edges_land_in_targets(g, map.cspace(), m);
   }
   // A gap exactly 2 rho wide: C pinches to a point between the two rooms.
   const double rho = 0.3;
@@ -147,7 +163,43 @@ TEST(GraphBuilder, DegenerateMapsGiveEdgesInsideTheirTargets) {
   const ConditionedMap map(pinch, rho);
   const SegmentGraph g = build_graph(map.rays(), settings(GraphKind::kAdaptive), 1 * kDeg, 2);
   EXPECT_FALSE(g.nodes().empty());
-  expect_edges_land_in_targets(g, "gap of 2 rho");
+  expect_edges_land_in_targets(g, map.cspace(), "gap of 2 rho");
+}
+
+TEST(GraphBuilder, LandingSegmentsOnArcsLieOnTheirArcsAndCanBeTurnedOff) {
+  // Three rooms with doors in line: rays through the first door meet the second door's jamb.
+  const Environment env = load("maps/small/doors_in_line.yaml");
+  const ConditionedMap map(env, 0.3);
+  const ConfigurationSpace& cs = map.cspace();
+  GraphReport report;
+  const SegmentGraph g = build_graph(map.rays(), settings(GraphKind::kAdaptive), 1 * kDeg, 2, &report);
+  EXPECT_GT(report.arc_nodes, 0u);
+  EXPECT_LE(report.arc_nodes, report.landing_nodes);
+  std::size_t on_arcs = 0;
+  bool edge_from_arc = false;
+  for (std::size_t v = 0; v < g.nodes().size(); ++v) {
+    const Node& n = g.nodes()[v];
+    if (!g.on_arc(static_cast<int>(v))) continue;
+    ++on_arcs;
+    const Arc& arc = cs.arc_of(n.face);
+    EXPECT_NEAR((n.p - arc.centre).norm(), arc.radius, 1e-9);
+    EXPECT_NEAR((n.q - arc.centre).norm(), arc.radius, 1e-9);
+    EXPECT_NEAR(arc.arc_length_at(angle_of(n.p - arc.centre)), n.start, 1e-9);
+    EXPECT_NEAR(arc.arc_length_at(angle_of(n.q - arc.centre)), n.start + n.length, 1e-9);
+    EXPECT_GE(n.start, -1e-9);
+    EXPECT_LE(n.start + n.length, arc.length() + 1e-9);
+    edge_from_arc = edge_from_arc || !g.out_edges(static_cast<int>(v)).empty();
+  }
+  EXPECT_EQ(on_arcs, report.arc_nodes);
+  EXPECT_TRUE(edge_from_arc);  // the robot leaves a corner again
+  expect_edges_land_in_targets(g, cs, "doors in line");
+
+  GraphSettings off = settings(GraphKind::kAdaptive);
+  off.adaptive.arc_segments = false;
+  GraphReport off_report;
+  const SegmentGraph faces_only = build_graph(map.rays(), off, 1 * kDeg, 2, &off_report);
+  EXPECT_EQ(off_report.arc_nodes, 0u);
+  for (std::size_t v = 0; v < faces_only.nodes().size(); ++v) EXPECT_FALSE(faces_only.on_arc(static_cast<int>(v)));
 }
 
 TEST(GraphBuilder, TheGraphDoesNotDependOnTheThreadCount) {

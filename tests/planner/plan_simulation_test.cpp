@@ -65,6 +65,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"maps/small/two_rooms_door.yaml", 1.0},
                       Case{"maps/small/tight_side_door.yaml", 1.0},
                       Case{"maps/small/doors_in_line.yaml", 0.5},
+                      Case{"maps/small/doors_in_line.yaml", 1.0},
                       Case{"maps/small/tiny_faces.yaml", 3.0},
                       Case{"maps/small/hole_touching_wall.yaml", 1.0},
                       Case{"maps/small/narrow_passage.yaml", 1.0},

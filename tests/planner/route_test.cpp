@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -40,6 +42,16 @@ bool on_segment(const Vec2& x, const Vec2& p, const Vec2& q, double tol) {
   return (p + t * d - x).norm() <= tol;
 }
 
+// Whether x lies within `tol` metres of the states of a step's source: the segment [p, q],
+// or with an arc centre the shorter arc of radius `rho` from p to q.
+bool in_source(const Vec2& x, const PlanStep& s, double rho, double tol) {
+  if (!s.from_arc_centre) return on_segment(x, s.from_p, s.from_q, tol);
+  const Vec2 c = *s.from_arc_centre;
+  const bool between = cross(s.from_p - c, x - c) * cross(s.from_p - c, s.from_q - c) >= -tol &&
+                       cross(x - c, s.from_q - c) * cross(s.from_p - c, s.from_q - c) >= -tol;
+  return std::abs((x - c).norm() - rho) <= tol && (between || (x - s.from_p).norm() <= tol || (x - s.from_q).norm() <= tol);
+}
+
 TEST(TourRouter, EachStepLeavesFromASegmentHoldingThePreviousImage) {
   for (const auto& [map, theta] : {std::pair{"maps/small/l_shape.yaml", 1.0}, std::pair{"maps/small/room_with_hole.yaml", 2.0},
                                    std::pair{"maps/small/two_rooms_door.yaml", 1.0}}) {
@@ -49,8 +61,8 @@ TEST(TourRouter, EachStepLeavesFromASegmentHoldingThePreviousImage) {
     for (std::size_t k = 1; k < r.steps.size(); ++k) {
       const PlanStep& before = r.steps[k - 1];
       const PlanStep& step = r.steps[k];
-      ASSERT_TRUE(on_segment(before.to_p, step.from_p, step.from_q, 1e-9) &&
-                  on_segment(before.to_q, step.from_p, step.from_q, 1e-9))
+      ASSERT_EQ(before.to_arc_centre.has_value(), step.from_arc_centre.has_value()) << map << ": step " << k;
+      ASSERT_TRUE(in_source(before.to_p, step, 0.3, 1e-9) && in_source(before.to_q, step, 0.3, 1e-9))
           << map << ": step " << k << " assumes states the robot may not be in";
     }
   }
@@ -180,6 +192,26 @@ TEST(TourRouter, ATightDoorBesideASideWallIsPassed) {
   v.random_trials = 10;
   v.region_points = 300;
   EXPECT_EQ(sim::validate_plan(testing::claimed_plan(map.environment, options, r), v).violation_count, 0);
+}
+
+TEST(TourRouter, DoorsInLineArePassedByWayOfTheJambsCorner) {
+  // Three rooms in a column, doors in line (maps/small/doors_in_line.yaml), start in the top
+  // room. At 1 degree the rays through the first door split between the second door's
+  // jamb and the room beyond: only a node on the arc of C about the jamb (the robot touching
+  // its corner) holds them. Without such nodes the plan stays in the top room.
+  const io::MapFile map = io::read_map(testing::repo_path("maps/small/doors_in_line.yaml"));
+  PlannerOptions options = options_at(1.0, RouterKind::kTour);
+  options.start = map.start;
+  const PlanResult r = plan_coverage(map.environment, options);
+  EXPECT_GT(r.coverage_ratio, 0.9);
+  EXPECT_TRUE(std::any_of(r.steps.begin(), r.steps.end(), [](const PlanStep& s) { return s.to_arc_centre.has_value(); }));
+  sim::ValidationOptions v;
+  v.random_trials = 10;
+  v.region_points = 300;
+  EXPECT_EQ(sim::validate_plan(testing::claimed_plan(map.environment, options, r), v).violation_count, 0);
+  options.graph.adaptive.arc_segments = false;
+  const PlanResult faces_only = plan_coverage(map.environment, options);
+  EXPECT_LT(faces_only.coverage_ratio, 0.5);
 }
 
 TEST(TourRouter, AStartWhoseComponentsAreSingleNodesStillMoves) {

@@ -113,5 +113,72 @@ TEST(SafeAction, ExtremalRaysSplitByAReflexCornerAreUnsafe) {
   EXPECT_FALSE(next_possible_states(w.rays, from, std::numbers::pi / 2, 1 * kDeg));
 }
 
+// A pillar [4.5, 5.5] x [6, 7] in a 10 x 10 room: its lower left corner (4.5, 6) is a reflex
+// vertex of W, so dC has an arc of radius 0.3 about it, from angle 180 to 270 degrees.
+struct PillarCorner {
+  PillarCorner() : w(with_pillar()) {
+    for (std::size_t k = 0; k < w.cs.arcs().size(); ++k)
+      if ((w.cs.arcs()[k].centre - Vec2(4.5, 6)).norm() < 1e-9) arc = static_cast<int>(w.cs.faces().size() + k);
+  }
+  static Polygon with_pillar() {
+    Polygon p = room(10, 10);
+    p.holes.push_back({{4.5, 6}, {4.5, 7}, {5.5, 7}, {5.5, 6}});
+    return p;
+  }
+  World w;
+  int arc = -1;  // its primitive id
+};
+
+TEST(SafeAction, RaysIntoAConvexCornerLandOnItsArcBetweenTheExtremalRays) {
+  const PillarCorner c;
+  ASSERT_GE(c.arc, 0);
+  ASSERT_TRUE(c.w.cs.is_arc(c.arc));
+  const Arc& arc = c.w.cs.arc_of(c.arc);
+  const double theta = 0.5 * kDeg;
+  const StateSegment from = c.w.bottom(4.34, 4.36);
+  const auto t = next_possible_states(c.w.rays, from, std::numbers::pi / 2, theta);
+  ASSERT_TRUE(t);
+  EXPECT_EQ(t->face, c.arc);
+  EXPECT_NEAR((t->p - arc.centre).norm(), 0.3, 1e-9);
+  EXPECT_NEAR((t->q - arc.centre).norm(), 0.3, 1e-9);
+  // p' comes first along the arc (clockwise about the corner).
+  const double sp = arc.arc_length_at(angle_of(t->p - arc.centre));
+  const double sq = arc.arc_length_at(angle_of(t->q - arc.centre));
+  EXPECT_LT(sp, sq);
+  // Every ray of the step, from any start and with any admissible heading, first meets dC
+  // on the sub-arc from p' to q'.
+  for (int i = 0; i <= 10; ++i) {
+    for (int k = 0; k <= 10; ++k) {
+      const Vec2 x = from.p + 0.1 * i * (from.q - from.p);
+      const auto hit = c.w.rays.shoot(x, std::numbers::pi / 2 + theta * (0.2 * k - 1.0));
+      ASSERT_TRUE(hit);
+      ASSERT_EQ(c.w.cs.primitive_id(hit->primitive), c.arc);
+      const double s = arc.arc_length_at(angle_of(hit->point - arc.centre));
+      EXPECT_GE(s, sp - 1e-9);
+      EXPECT_LE(s, sq + 1e-9);
+    }
+  }
+}
+
+TEST(SafeAction, FromASubArcOnlyHeadingsAwayFromTheCornerAreSafe) {
+  const PillarCorner c;
+  const Arc& arc = c.w.cs.arc_of(c.arc);
+  const double theta = 0.5 * kDeg;
+  const auto landed = next_possible_states(c.w.rays, c.w.bottom(4.34, 4.36), std::numbers::pi / 2, theta);
+  ASSERT_TRUE(landed);
+  const Vec2 middle = arc.point_at_length(0.5 * (arc.arc_length_at(angle_of(landed->p - arc.centre)) +
+                                                 arc.arc_length_at(angle_of(landed->q - arc.centre))));
+  const StateSegment on_arc{landed->p, landed->q, (middle - arc.centre) / 0.3, c.arc};
+  // Straight down, back to the bottom face: away from the corner at every state.
+  const auto back = next_possible_states(c.w.rays, on_arc, -std::numbers::pi / 2, theta);
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->face, c.w.face_at_y(0.3));
+  // Towards the pillar (up and right): into the corner's circle, refused.
+  EXPECT_FALSE(next_possible_states(c.w.rays, on_arc, std::numbers::pi / 4, theta));
+  // Along the tangent at one end of the sub-arc: the other end's radial is against it.
+  const double along = angle_of(left_normal(landed->p - arc.centre));
+  EXPECT_FALSE(next_possible_states(c.w.rays, on_arc, along, theta));
+}
+
 }  // namespace
 }  // namespace surecover

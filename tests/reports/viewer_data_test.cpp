@@ -53,7 +53,13 @@ TEST(ViewerData, StepsDecodeBackToThePlan) {
     EXPECT_NEAR(x0 + at(to, 2), s.to_q.x(), unit) << k;
     EXPECT_NEAR(y0 + at(to, 1), s.to_p.y(), unit) << k;
     EXPECT_NEAR(moves[3 * m + 2].get<double>() / 100.0, s.u_deg, 0.005) << k;
+    // A move whose states lie on a sub-arc has its own, smaller region radius.
+    const double shrink = j.contains("move_shrink") ? j["move_shrink"][m].get<double>() / 100.0 : 0.0;
+    const double exact = (plan.robot_radius - s.region_radius(plan.robot_radius)) / unit;
+    EXPECT_GE(shrink, exact - 1e-9) << k;
+    EXPECT_LT(shrink, exact + 0.01 + 1e-9) << k;
   }
+  if (j.contains("move_shrink")) EXPECT_EQ(3 * j["move_shrink"].size(), moves.size());
   long total_cm = 0;
   for (const json& d : j["length_cm"]) total_cm += d.get<long>();
   EXPECT_EQ(total_cm, std::lround(plan.plan_length * 100)) << "no drift from rounding";

@@ -128,6 +128,48 @@ TEST(PlanValidator, WrongToSegmentGivesPositionViolations) {
   EXPECT_NEAR(report.violations.front().amount, 1.0 - ValidationOptions{}.position_tolerance, 1e-9);
 }
 
+// A square pillar [4.5, 5.5] x [6, 7] in the room; driving up from (4.35, 0.3) the robot
+// stops touching the pillar's corner (4.5, 6): its centre lands on the circle of radius rho
+// about the corner, between the points the two extremal headings reach.
+Point hit_on_corner_circle(Point from, double heading) {
+  const double dx = std::cos(heading), dy = std::sin(heading);
+  const double fx = from.x - 4.5, fy = from.y - 6.0;
+  const double b = fx * dx + fy * dy;
+  const double t = -b - std::sqrt(b * b - (fx * fx + fy * fy - kRadius * kRadius));
+  return {from.x + t * dx, from.y + t * dy};
+}
+
+ClaimedPlan onto_the_corner_plan() {
+  ClaimedPlan plan;
+  plan.world = square_room();
+  plan.world.rings.push_back({{4.5, 6}, {4.5, 7}, {5.5, 7}, {5.5, 6}});
+  plan.radius = kRadius;
+  plan.theta_max = kThetaMax;
+  plan.start = {4.35, 0.3};
+  // p' from the start at u - theta_max (to the right), q' at u + theta_max.
+  const Segment on_arc{hit_on_corner_circle(plan.start, kPi / 2 - kThetaMax),
+                       hit_on_corner_circle(plan.start, kPi / 2 + kThetaMax), Point{4.5, 6.0}};
+  plan.steps = {{kPi / 2, {plan.start, plan.start}, on_arc}};
+  return plan;
+}
+
+TEST(PlanValidator, StatesOnASubArcAreCheckedOnTheArcNotTheChord) {
+  ClaimedPlan plan = onto_the_corner_plan();
+  const ValidationReport on_arc = validate_plan(plan, options_with(10, 0));
+  EXPECT_EQ(on_arc.violation_count, 0);
+  EXPECT_LT(on_arc.worst_position_error, 1e-9);
+  // The same end points claimed as a segment: the landings between bulge off the chord
+  // (by up to its sagitta, about 5 mm here).
+  plan.steps[0].to.arc_centre.reset();
+  const ValidationReport on_chord = validate_plan(plan, options_with(10, 0));
+  EXPECT_GT(on_chord.violation_count, 0);
+  EXPECT_GT(on_chord.worst_position_error, 1e-3);
+  // A sub-arc claimed a little short at one end is caught.
+  plan = onto_the_corner_plan();
+  plan.steps[0].to.q = hit_on_corner_circle(plan.start, kPi / 2 + 0.5 * kThetaMax);
+  EXPECT_GT(validate_plan(plan, options_with(10, 0)).violation_count, 0);
+}
+
 TEST(PlanValidator, SlightlyShortToSegmentIsCaughtByTheExtremes) {
   ClaimedPlan plan = up_and_down_plan();
   plan.steps[0].to.p.x -= 0.01;  // trim 1 cm off each end

@@ -120,4 +120,13 @@ std::pair<Vec2, Vec2> StepRegion::bounds() const {
   return {lo, hi};
 }
 
+double arc_step_radius(double rho, double source_chord, bool source_on_arc, double landing_chord,
+                       bool landing_on_arc) {
+  const auto sagitta = [rho](double chord) {
+    const double half = std::min(0.5 * chord, rho);
+    return rho - std::sqrt(rho * rho - half * half);
+  };
+  return rho - std::max(source_on_arc ? sagitta(source_chord) : 0.0, landing_on_arc ? sagitta(landing_chord) : 0.0);
+}
+
 }  // namespace surecover

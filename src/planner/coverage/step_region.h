@@ -30,6 +30,14 @@ class StadiumRows {
   Side side_[4];
 };
 
+// The radius (metres) for the Theorem-1 region of the chords of a step whose source or
+// landing states are sub-arcs of arcs of dC (radius rho): a state on a sub-arc lies within
+// the sagitta of its chord, so a path between arc states lies within the larger sagitta of
+// a path between chord points, and the chords' region with rho less that sagitta holds.
+// Chord lengths in metres; a side not on an arc contributes nothing.
+double arc_step_radius(double rho, double source_chord, bool source_on_arc, double landing_chord,
+                       bool landing_on_arc);
+
 // The points within rho of all four corner segments [p, q2], [q, p2], [p, p2], [q, q2] of
 // a step from [p, q] to [p2, q2] (Theorem 1 with the labelling-proof extra stadia).
 class StepRegion {

@@ -171,6 +171,17 @@ bool Arc::contains_angle(double angle, double tolerance) const {
   return d <= sweep + tolerance || d >= kTwoPi - tolerance;
 }
 
+double Arc::arc_length_at(double angle) const {
+  double d = std::fmod(start - angle, kTwoPi);
+  if (d < 0) d += kTwoPi;
+  if (d > 0.5 * (sweep + kTwoPi)) d -= kTwoPi;  // just before first()
+  return radius * d;
+}
+
+double ConfigurationSpace::primitive_length(int id) const {
+  return is_arc(id) ? arc_of(id).length() : faces_[static_cast<std::size_t>(id)].length();
+}
+
 ConfigurationSpace ConfigurationSpace::build(const Environment& environment, double rho) {
   if (!(rho > 0.0) || !std::isfinite(rho)) throw GeometryError("robot radius must be > 0");
   ConfigurationSpace cs;

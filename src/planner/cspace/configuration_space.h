@@ -33,6 +33,11 @@ struct Arc {
   Vec2 last() const { return point_at(start - sweep); }
   // True when `angle` lies within the arc's angular range (tolerance in radians).
   bool contains_angle(double angle, double tolerance) const;
+  // Arc length (metres) from first() to the point at `angle`, along the traversal; angles
+  // just outside the range map to just below 0 or just above length().
+  double arc_length_at(double angle) const;
+  double length() const { return radius * sweep; }
+  Vec2 point_at_length(double s) const { return point_at(start - s / radius); }
 };
 
 // A reference to one primitive of dC.
@@ -54,6 +59,16 @@ class ConfigurationSpace {
   double robot_radius() const { return rho_; }
   const std::vector<Face>& faces() const { return faces_; }
   const std::vector<Arc>& arcs() const { return arcs_; }
+  // Primitives numbered faces first, then arcs: id < faces().size() is that face, and
+  // faces().size() + k is arc k (Node::face and StateSegment::face hold such ids).
+  int primitive_count() const { return static_cast<int>(faces_.size() + arcs_.size()); }
+  int primitive_id(const PrimitiveRef& ref) const {
+    return ref.is_face() ? ref.index : static_cast<int>(faces_.size()) + ref.index;
+  }
+  bool is_arc(int id) const { return id >= static_cast<int>(faces_.size()); }
+  const Arc& arc_of(int id) const { return arcs_[static_cast<std::size_t>(id) - faces_.size()]; }
+  // Length in metres of the primitive `id`.
+  double primitive_length(int id) const;
   // End points of every primitive: the vertices of C.
   const std::vector<Vec2>& vertices() const { return vertices_; }
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 namespace surecover::clipper {
 
@@ -24,9 +25,21 @@ ClipperLib::Path to_path(const Ring& ring, bool hole, const IntegerFrame& frame)
 }
 
 Ring to_ring(const ClipperLib::Path& path, const IntegerFrame& frame) {
+  // Vertices within kMergeUnits of the last one kept are dropped: Clipper may turn a ring
+  // back by a unit or two (a few 1e-15 m), a spike that Boost.Geometry's validity check
+  // refuses. The region moves by as much, far below the planner's margin (planner.h).
+  constexpr ClipperLib::cInt kMergeUnits = 2;
+  const auto near = [](const ClipperLib::IntPoint& a, const ClipperLib::IntPoint& b) {
+    return std::abs(a.X - b.X) <= kMergeUnits && std::abs(a.Y - b.Y) <= kMergeUnits;
+  };
+  std::vector<ClipperLib::IntPoint> kept;
+  kept.reserve(path.size());
+  for (const ClipperLib::IntPoint& p : path)
+    if (kept.empty() || !near(kept.back(), p)) kept.push_back(p);
+  while (kept.size() > 1 && near(kept.back(), kept.front())) kept.pop_back();
   Ring ring;
-  ring.reserve(path.size());
-  for (const ClipperLib::IntPoint& p : path) ring.push_back(frame.to_plane(p));
+  ring.reserve(kept.size());
+  for (const ClipperLib::IntPoint& p : kept) ring.push_back(frame.to_plane(p));
   return ring;
 }
 
@@ -57,11 +70,14 @@ void collect(const ClipperLib::PolyNode& node, const IntegerFrame& frame, MultiP
   for (const ClipperLib::PolyNode* outer : node.Childs) {
     Polygon polygon;
     polygon.outer = to_ring(outer->Contour, frame);
+    if (polygon.outer.size() < 3) continue;  // a speck a few units across (and all inside it)
     if (signed_area(polygon.outer) < 0.0) std::reverse(polygon.outer.begin(), polygon.outer.end());
     for (const ClipperLib::PolyNode* hole : outer->Childs) {
       Ring ring = to_ring(hole->Contour, frame);
-      if (signed_area(ring) > 0.0) std::reverse(ring.begin(), ring.end());
-      polygon.holes.push_back(std::move(ring));
+      if (ring.size() >= 3) {
+        if (signed_area(ring) > 0.0) std::reverse(ring.begin(), ring.end());
+        polygon.holes.push_back(std::move(ring));
+      }
       collect(*hole, frame, out);
     }
     out.push_back(std::move(polygon));

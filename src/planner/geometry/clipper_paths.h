@@ -37,6 +37,7 @@ IntegerFrame frame_for(const Vec2& lo, const Vec2& hi);
 // One ring as a path with the orientation the non-zero rule needs: outer rings counter-
 // clockwise (positive), holes clockwise, whatever the input's orientation.
 ClipperLib::Path to_path(const Ring& ring, bool hole, const IntegerFrame& frame);
+// Back to plane coordinates, without vertices within two units of the last one kept.
 Ring to_ring(const ClipperLib::Path& path, const IntegerFrame& frame);
 
 // True when some ring of the tree visits one point twice (valid for Clipper, not for

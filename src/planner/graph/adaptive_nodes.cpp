@@ -1,6 +1,7 @@
 // Purpose: face, corner and landing segments of the adaptive graph.
 #include "planner/graph/adaptive_nodes.h"
 
+#include "planner/graph/segment_graph.h"
 #include "planner/motion/safe_action.h"
 
 #include <algorithm>
@@ -26,13 +27,34 @@ Node node_on(const Face& face, int index, double s0, double s1, int layer) {
   n.face = index;
   n.layer = layer;
   n.start = s0;
+  n.length = (n.q - n.p).norm();
   return n;
+}
+
+// The sub-arc [s0, s1] (arc lengths from the arc's first point) of arc primitive `id`.
+Node node_on_arc(const Arc& arc, int id, double s0, double s1, int layer) {
+  Node n;
+  n.p = arc.point_at_length(s0);
+  n.q = s1 >= arc.length() ? arc.last() : arc.point_at_length(s1);
+  n.face = id;
+  n.layer = layer;
+  n.start = s0;
+  n.length = std::min(s1, arc.length()) - s0;
+  return n;
+}
+
+// Node `s0`..`s1` on primitive `id`, a face or an arc.
+Node node_on_primitive(const ConfigurationSpace& cs, int id, double s0, double s1, int layer) {
+  if (cs.is_arc(id)) return node_on_arc(cs.arc_of(id), id, s0, s1, layer);
+  return node_on(cs.faces()[static_cast<std::size_t>(id)], id, s0, s1, layer);
 }
 
 // Canonical rounding of landing images: lengths in levels growing by kLevelRatio from the
 // shortest segment, end points rounded outwards to 1 / kUnitsPerLevel of the level.
 constexpr double kLevelRatio = 1.25;
 constexpr double kUnitsPerLevel = 8.0;
+
+constexpr double kUnheld = std::numeric_limits<double>::infinity();
 
 struct Candidate {
   int face;
@@ -48,7 +70,7 @@ class FaceIndex {
  public:
   FaceIndex(std::size_t faces, const std::vector<Node>& nodes) : by_face_(faces) {
     for (const Node& n : nodes)
-      by_face_[static_cast<std::size_t>(n.face)].push_back({n.start, n.start + (n.q - n.p).norm()});
+      by_face_[static_cast<std::size_t>(n.face)].push_back({n.start, n.start + n.length});
     for (auto& v : by_face_) std::sort(v.begin(), v.end());
   }
   // Length of the shortest node holding [s0, s1] (within tol), or infinity.
@@ -131,7 +153,7 @@ std::vector<Node> landing_segments(const RayShooter& rays, const std::vector<Nod
   const auto& faces = cs.faces();
   const double tol = cs.tolerance();
   const double theta = s.theta_max;
-  const FaceIndex index(faces.size(), nodes);
+  const FaceIndex index(static_cast<std::size_t>(cs.primitive_count()), nodes);
 
   // Images of every safe action from each source, headings theta/2 apart into C.
   std::vector<std::vector<Candidate>> per_source(nodes.size() - sources_begin);
@@ -142,24 +164,34 @@ std::vector<Node> landing_segments(const RayShooter& rays, const std::vector<Nod
   const double hi = std::numbers::pi / 2 - theta - margin;
   const auto work = [&] {
     for (std::size_t i = next++; i < nodes.size(); i = next++) {
-      const Node& n = nodes[i];
-      const Face& from_face = faces[static_cast<std::size_t>(n.face)];
-      const StateSegment from{n.p, n.q, from_face.inward_normal(), n.face};
+      const StateSegment from = state_of(nodes[i], cs);
       const double base = angle_of(from.inward);
       std::vector<Candidate>& out = per_source[i - sources_begin];
       for (double rel = lo + 0.5 * step; rel < hi; rel += step) {
         const auto t = next_possible_states(rays, from, base + rel, theta);
         if (!t) continue;
-        const Face& g = faces[static_cast<std::size_t>(t->face)];
-        double s0 = std::max(0.0, g.unit().dot(t->p - g.a));
-        double s1 = std::min(g.length(), g.unit().dot(t->q - g.a));
-        if (s1 - s0 < s.min_segment) {  // widen to the shortest segment, inside the face
-          const double mid = std::clamp(0.5 * (s0 + s1), 0.5 * s.min_segment, g.length() - 0.5 * s.min_segment);
+        const bool on_arc = cs.is_arc(t->face);
+        if (on_arc && !s.arc_segments) continue;
+        const double g_length = cs.primitive_length(t->face);
+        double s0 = 0.0;
+        double s1 = 0.0;
+        if (on_arc) {
+          const Arc& arc = cs.arc_of(t->face);
+          s0 = std::max(0.0, arc.arc_length_at(angle_of(t->p - arc.centre)));
+          s1 = std::min(g_length, arc.arc_length_at(angle_of(t->q - arc.centre)));
+        } else {
+          const Face& g = faces[static_cast<std::size_t>(t->face)];
+          s0 = std::max(0.0, g.unit().dot(t->p - g.a));
+          s1 = std::min(g_length, g.unit().dot(t->q - g.a));
+        }
+        if (s1 - s0 < s.min_segment) {  // widen to the shortest segment, inside the primitive
+          const double mid = std::clamp(0.5 * (s0 + s1), 0.5 * s.min_segment, g_length - 0.5 * s.min_segment);
           s0 = std::max(0.0, mid - 0.5 * s.min_segment);
-          s1 = std::min(g.length(), mid + 0.5 * s.min_segment);
+          s1 = std::min(g_length, mid + 0.5 * s.min_segment);
         }
         const double length = s1 - s0;
-        const double holder = index.snuggest(t->face, s0, s1, tol);
+        // On an arc no node may hold it yet: ranked against the whole arc instead.
+        const double holder = std::min(index.snuggest(t->face, s0, s1, tol), on_arc ? g_length : kUnheld);
         if (holder <= s.snug * length) continue;
         Candidate c;
         c.face = t->face;
@@ -168,7 +200,7 @@ std::vector<Node> landing_segments(const RayShooter& rays, const std::vector<Nod
         c.i0 = static_cast<long>(std::floor((s0 - 10 * tol) / unit));
         c.i1 = static_cast<long>(std::ceil((s1 + 10 * tol) / unit));
         c.s0 = std::max(0.0, static_cast<double>(c.i0) * unit);
-        c.s1 = std::min(g.length(), static_cast<double>(c.i1) * unit);
+        c.s1 = std::min(g_length, static_cast<double>(c.i1) * unit);
         c.score = holder / length;
         out.push_back(c);
       }
@@ -189,11 +221,18 @@ std::vector<Node> landing_segments(const RayShooter& rays, const std::vector<Nod
   all.erase(std::unique(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) { return a.key() == b.key(); }),
             all.end());
   std::stable_sort(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
-  if (all.size() > s.max_new) all.resize(s.max_new);
+  // Faces and arcs each up to their own limit, faces first.
   std::vector<Node> out;
-  out.reserve(all.size());
-  for (const Candidate& c : all)
-    out.push_back(node_on(faces[static_cast<std::size_t>(c.face)], c.face, c.s0, c.s1, kLandingLayer + c.level));
+  for (const bool arcs : {false, true}) {
+    std::size_t taken = 0;
+    const std::size_t limit = arcs ? s.max_new_on_arcs : s.max_new;
+    for (const Candidate& c : all) {
+      if (taken == limit) break;
+      if (cs.is_arc(c.face) != arcs) continue;
+      out.push_back(node_on_primitive(cs, c.face, c.s0, c.s1, kLandingLayer + c.level));
+      ++taken;
+    }
+  }
   return out;
 }
 

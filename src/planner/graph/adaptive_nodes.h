@@ -28,7 +28,10 @@ struct LandingSettings {
   // An image needs no node of its own when a node on its face holds it and is at most this
   // many times its length.
   double snug = 1.5;
-  std::size_t max_new = 0;    // at most this many new nodes
+  std::size_t max_new = 0;    // at most this many new nodes on faces
+  std::size_t max_new_on_arcs = 0;  // and at most this many on arcs
+  // Images on arcs of dC (the robot touching a convex corner of W) become nodes too.
+  bool arc_segments = true;
   int threads = 1;
 };
 

@@ -28,6 +28,10 @@ struct AdaptiveGraphSettings {
   double min_segment = 0.02;     // metres: the shortest segment placed
   bool face_segments = true;     // faces shorter than the smallest layer get segments
   bool corner_segments = true;   // short segments ending where two faces meet
+  bool arc_segments = true;      // landing segments on arcs of dC (the robot at a corner)
+  // Arc nodes are placed beyond the node budget: each round at most this share of the
+  // face nodes it may add.
+  double arc_share = 0.5;
 };
 
 struct GraphSettings {

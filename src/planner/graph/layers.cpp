@@ -31,6 +31,7 @@ std::vector<Node> place_layers(const ConfigurationSpace& cspace, const std::vect
         n.face = static_cast<int>(f);
         n.layer = static_cast<int>(k);
         n.start = s;
+        n.length = (n.q - n.p).norm();
         nodes.push_back(n);
       }
     }

@@ -15,13 +15,16 @@ struct Layer {
 // Table I of the paper.
 std::vector<Layer> table_one_layers();
 
-// A graph node: possible states [p, q] on face `face`, p -> q along the face's direction.
+// A graph node: possible states [p, q] on primitive `face` of dC, p -> q along its
+// direction. `face` is a ConfigurationSpace::primitive_id: a face, or an arc after the
+// faces (the states are then the sub-arc from p to q, see safe_action.h).
 struct Node {
   Vec2 p;
   Vec2 q;
   int face = -1;
   int layer = -1;
-  double start = 0.0;  // arc length of p from the face's start, metres
+  double start = 0.0;   // arc length of p from the primitive's start, metres
+  double length = 0.0;  // arc length from p to q, metres (on a face |q - p|)
 };
 
 // Places every layer on every face at least as long as the layer: starts spaced

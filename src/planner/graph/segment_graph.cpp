@@ -21,6 +21,14 @@ constexpr double kHeadingMargin = 1e-6;
 // Radians taken off 2 theta_max in the subtended-angle test (rounding of hit points).
 constexpr double kSpreadSlack = 1e-6;
 
+// The margin to give landing_actions around `from.inward`: from a sub-arc the headings must
+// point away from the centre at both ends, half its angular span either side of the middle.
+double heading_margin(const ConfigurationSpace& cs, const StateSegment& from) {
+  if (from.face < 0 || !cs.is_arc(from.face)) return kHeadingMargin;
+  const double radius = cs.arc_of(from.face).radius;
+  return kHeadingMargin + std::asin(std::min(1.0, 0.5 * (from.q - from.p).norm() / radius));
+}
+
 // Does segment [a, b] subtend an angle of at least phi (given as cos, sin; phi in [0, pi))
 // from x, counter-clockwise from a to b? With c = cross, d = dot of a - x and b - x, the
 // angle is atan2(c, d) in (0, pi) for c > 0, and angle >= phi iff sin(angle - phi) >= 0.
@@ -39,7 +47,19 @@ std::span<const Edge> SegmentGraph::out_edges(int node) const {
 }
 
 StateSegment SegmentGraph::state_of(int node, const ConfigurationSpace& cspace) const {
-  const Node& n = nodes_[static_cast<std::size_t>(node)];
+  return surecover::state_of(nodes_[static_cast<std::size_t>(node)], cspace);
+}
+
+Vec2 middle_state(const Node& n, const ConfigurationSpace& cspace) {
+  if (cspace.is_arc(n.face)) return cspace.arc_of(n.face).point_at_length(n.start + 0.5 * n.length);
+  return 0.5 * (n.p + n.q);
+}
+
+StateSegment state_of(const Node& n, const ConfigurationSpace& cspace) {
+  if (cspace.is_arc(n.face)) {
+    const Arc& arc = cspace.arc_of(n.face);
+    return {n.p, n.q, (arc.point_at_length(n.start + 0.5 * n.length) - arc.centre) / arc.radius, n.face};
+  }
   return {n.p, n.q, cspace.faces()[static_cast<std::size_t>(n.face)].inward_normal(), n.face};
 }
 
@@ -62,6 +82,7 @@ std::vector<Edge> SegmentGraph::edges_to(const RayShooter& rays, const StateSegm
   const double cos_spread = std::cos(spread);
   const double sin_spread = std::sin(spread);
   const double inward_angle = angle_of(from.inward);
+  const double margin = heading_margin(cs, from);
   std::size_t k = 0;
   while (k < targets.size()) {
     const std::size_t g = static_cast<std::size_t>(nodes_[targets[k]].face);
@@ -70,37 +91,56 @@ std::vector<Edge> SegmentGraph::edges_to(const RayShooter& rays, const StateSegm
     const std::span<const std::size_t> on_face = targets.subspan(k, face_end - k);
     k = face_end;
     if (static_cast<int>(g) == from.face) continue;
-    const Face& face = faces[g];
-    // The target face must lie (partly) in front of the source, and the source behind
-    // nothing of it: both start points strictly on the target's inner side.
-    if (from.inward.dot(face.a - from.p) <= tol && from.inward.dot(face.b - from.p) <= tol &&
-        from.inward.dot(face.a - from.q) <= tol && from.inward.dot(face.b - from.q) <= tol)
-      continue;
-    const Vec2 gdir = face.unit();
-    if (cross(gdir, from.p - face.a) <= tol || cross(gdir, from.q - face.a) <= tol) continue;
-    if (!landing_actions(from.p, from.q, face.a, face.b, inward_angle, theta_max, kHeadingMargin))
-      continue;
+    const bool on_arc = cs.is_arc(static_cast<int>(g));
+    Vec2 gdir = Vec2::Zero();
+    if (!on_arc) {
+      const Face& face = faces[g];
+      // The target face must lie (partly) in front of the source, and the source behind
+      // nothing of it: both start points strictly on the target's inner side.
+      if (from.inward.dot(face.a - from.p) <= tol && from.inward.dot(face.b - from.p) <= tol &&
+          from.inward.dot(face.a - from.q) <= tol && from.inward.dot(face.b - from.q) <= tol)
+        continue;
+      gdir = face.unit();
+      if (cross(gdir, from.p - face.a) <= tol || cross(gdir, from.q - face.a) <= tol) continue;
+      if (!landing_actions(from.p, from.q, face.a, face.b, inward_angle, theta_max, margin)) continue;
+    }
     for (const std::size_t j : on_face) {
       const Node& target = nodes_[j];
+      // On an arc the target is the chord: rays that cross it between the sub-arc's ends
+      // crossed the sub-arc first (it bulges towards the source), so the chord's heading
+      // interval is a safe choice.
+      Vec2 along = gdir;
+      if (on_arc) {
+        const double chord = (target.q - target.p).norm();
+        if (chord <= tol) continue;
+        along = (target.q - target.p) / chord;
+      }
       // Every ray from p and from q with a heading in [u - theta, u + theta] lands in the
       // target (the safe quadrilateral holds them), so the target, padded against rounding,
       // subtends at least 2 theta from both: a test without atan2 that most pairs fail.
-      const Vec2 a = target.p - pad * gdir;
-      const Vec2 b = target.q + pad * gdir;
+      const Vec2 a = target.p - pad * along;
+      const Vec2 b = target.q + pad * along;
       if (!subtends_at_least(from.p, a, b, cos_spread, sin_spread) ||
           !subtends_at_least(from.q, a, b, cos_spread, sin_spread))
         continue;
       const auto interval =
-          landing_actions(from.p, from.q, target.p, target.q, inward_angle, theta_max, kHeadingMargin);
+          landing_actions(from.p, from.q, target.p, target.q, inward_angle, theta_max, margin);
       if (!interval) continue;
       const double u = wrap_angle(interval->middle());
       const auto next = next_possible_states(rays, from, u, theta_max);
       if (!next || next->face != static_cast<int>(g)) continue;
-      // Landing inside the target segment, by arc length along the face.
-      const double sp = gdir.dot(next->p - face.a);
-      const double sq = gdir.dot(next->q - face.a);
-      const double len = (target.q - target.p).norm();
-      if (sp < target.start - tol || sq > target.start + len + tol) continue;
+      // Landing inside the target, by arc length along its face or arc.
+      double sp = 0.0;
+      double sq = 0.0;
+      if (on_arc) {
+        const Arc& arc = cs.arc_of(target.face);
+        sp = arc.arc_length_at(angle_of(next->p - arc.centre));
+        sq = arc.arc_length_at(angle_of(next->q - arc.centre));
+      } else {
+        sp = gdir.dot(next->p - faces[g].a);
+        sq = gdir.dot(next->q - faces[g].a);
+      }
+      if (sp < target.start - tol || sq > target.start + target.length + tol) continue;
       out.push_back({source_id, static_cast<std::int32_t>(j), u, next->p, next->q});
     }
   }
@@ -125,7 +165,7 @@ void SegmentGraph::add_nodes_meeting(std::size_t face, double lo, double hi, dou
     for (; it != run_end; ++it) {
       const Node& n = nodes_[*it];
       if (n.start > hi + pad) break;
-      if (n.start + (n.q - n.p).norm() + pad >= lo) found[*it >> 6] |= std::uint64_t{1} << (*it & 63);
+      if (n.start + n.length + pad >= lo) found[*it >> 6] |= std::uint64_t{1} << (*it & 63);
     }
   }
 }
@@ -134,7 +174,12 @@ std::vector<std::size_t> SegmentGraph::reachable_candidates(const RayShooter& ra
                                                             double theta_max) const {
   const ConfigurationSpace& cs = rays.cspace();
   const double pad = candidate_pad(cs);
-  const Vec2 middle = 0.5 * (from.p + from.q);
+  // A state of `from`: the chord's middle, or on a sub-arc the arc's middle.
+  Vec2 middle = 0.5 * (from.p + from.q);
+  if (from.face >= 0 && cs.is_arc(from.face)) {
+    const Arc& arc = cs.arc_of(from.face);
+    middle = arc.centre + arc.radius * from.inward;
+  }
   const double base = angle_of(from.inward);
   // Bit j: node j is a candidate (cleared at every call).
   thread_local std::vector<std::uint64_t> found;
@@ -165,14 +210,20 @@ std::vector<std::size_t> SegmentGraph::reachable_candidates(const RayShooter& ra
     if (relative >= std::numbers::pi / 2) break;
     const auto hit = rays.shoot(middle, base + relative);
     if (hit) {
-      const std::vector<int>& near = hit->primitive.is_face()
-                                         ? faces_near_face_[static_cast<std::size_t>(hit->primitive.index)]
-                                         : faces_near_arc_[static_cast<std::size_t>(hit->primitive.index)];
+      const std::vector<int>& near = primitives_near_[static_cast<std::size_t>(cs.primitive_id(hit->primitive))];
       for (const int g : near) {
         if (g == from.face) continue;
-        const Face& face = cs.faces()[static_cast<std::size_t>(g)];
-        if (distance_to_segment(hit->point, face.a, face.b) > pad) continue;
-        const double s = face.unit().dot(hit->point - face.a);
+        double s = 0.0;  // arc length of the hit point along primitive g
+        if (cs.is_arc(g)) {
+          const Arc& arc = cs.arc_of(g);
+          if (std::abs((hit->point - arc.centre).norm() - arc.radius) > pad) continue;
+          s = arc.arc_length_at(angle_of(hit->point - arc.centre));
+          if (s < -pad || s > arc.length() + pad) continue;
+        } else {
+          const Face& face = cs.faces()[static_cast<std::size_t>(g)];
+          if (distance_to_segment(hit->point, face.a, face.b) > pad) continue;
+          s = face.unit().dot(hit->point - face.a);
+        }
         const auto w = std::find_if(open.begin(), open.end(),
                                     [&](const Window& x) { return x.face == static_cast<std::size_t>(g); });
         if (w != open.end()) {
@@ -198,23 +249,24 @@ void SegmentGraph::index_candidates(const RayShooter& rays) {
   const ConfigurationSpace& cs = rays.cspace();
   const double pad = candidate_pad(cs);
   const Vec2 pad2(pad, pad);
+  // Arcs only when some node lies on one (the paper's graph has none).
+  const bool arc_nodes = std::any_of(nodes_.begin(), nodes_.end(), [&](const Node& n) { return cs.is_arc(n.face); });
   std::vector<PrimitiveRef> near;
-  const auto faces_meeting = [&](const Vec2& lo, const Vec2& hi) {
+  const auto primitives_meeting = [&](const Vec2& lo, const Vec2& hi) {
     near.clear();
     rays.primitives_near(lo - pad2, hi + pad2, near);
-    std::vector<int> faces;
+    std::vector<int> ids;
     for (const PrimitiveRef& ref : near)
-      if (ref.is_face()) faces.push_back(ref.index);
-    std::sort(faces.begin(), faces.end());
-    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
-    return faces;
+      if (ref.is_face() || arc_nodes) ids.push_back(cs.primitive_id(ref));
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    return ids;
   };
-  faces_near_face_.clear();
-  for (const Face& f : cs.faces()) faces_near_face_.push_back(faces_meeting(f.a.cwiseMin(f.b), f.a.cwiseMax(f.b)));
-  faces_near_arc_.clear();
+  primitives_near_.clear();
+  for (const Face& f : cs.faces()) primitives_near_.push_back(primitives_meeting(f.a.cwiseMin(f.b), f.a.cwiseMax(f.b)));
   for (const Arc& a : cs.arcs()) {
     const Vec2 r(a.radius, a.radius);
-    faces_near_arc_.push_back(faces_meeting(a.centre - r, a.centre + r));
+    primitives_near_.push_back(primitives_meeting(a.centre - r, a.centre + r));
   }
 
   const std::size_t face_count = face_begin_.size() - 1;
@@ -233,7 +285,7 @@ void SegmentGraph::index_candidates(const RayShooter& rays) {
       const int layer = nodes_[on_face[i]].layer;
       for (; i < on_face.size() && nodes_[on_face[i]].layer == layer; ++i) {
         const Node& n = nodes_[on_face[i]];
-        run.max_length = std::max(run.max_length, (n.q - n.p).norm());
+        run.max_length = std::max(run.max_length, n.length);
         by_start_.push_back(on_face[i]);
       }
       run.end = by_start_.size();
@@ -248,7 +300,8 @@ SegmentGraph SegmentGraph::build(const RayShooter& rays, std::vector<Node> nodes
   SegmentGraph graph;
   graph.nodes_ = std::move(nodes);
   const ConfigurationSpace& cs = rays.cspace();
-  const std::size_t face_count = cs.faces().size();
+  graph.face_count_ = cs.faces().size();
+  const auto face_count = static_cast<std::size_t>(cs.primitive_count());
   graph.face_begin_.assign(face_count + 1, 0);
   for (const Node& n : graph.nodes_) ++graph.face_begin_[static_cast<std::size_t>(n.face) + 1];
   for (std::size_t f = 0; f < face_count; ++f) graph.face_begin_[f + 1] += graph.face_begin_[f];

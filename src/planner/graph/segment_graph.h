@@ -1,5 +1,5 @@
 // Purpose: the segment graph of Section VI-A: nodes are segments of possible states on
-// faces of dC, an edge n_i -> n_j is a safe action landing the whole segment inside n_j.
+// faces of dC (and, in the adaptive graph, sub-arcs of its arcs), an edge n_i -> n_j is a safe action landing the whole segment inside n_j.
 // Edges keep only what is needed to rebuild their Theorem-1 region on demand (the source
 // segment is the source node's; the landing segment is stored), never a polygon.
 #pragma once
@@ -37,6 +37,12 @@ struct GraphOptions {
   std::size_t source_stride = 1;
 };
 
+// The possible states of `node` (its inward direction: the face's normal, or the radial
+// direction at a sub-arc's middle).
+StateSegment state_of(const Node& node, const ConfigurationSpace& cspace);
+// A state of `node` in its middle (on a sub-arc the arc's middle, not the chord's).
+Vec2 middle_state(const Node& node, const ConfigurationSpace& cspace);
+
 class SegmentGraph {
  public:
   // Builds all edges between `nodes` (as placed by place_layers: grouped by face).
@@ -44,6 +50,10 @@ class SegmentGraph {
                             const GraphOptions& options);
 
   const std::vector<Node>& nodes() const { return nodes_; }
+  // True when node `node` is a sub-arc of an arc of dC rather than a segment of a face.
+  bool on_arc(int node) const {
+    return static_cast<std::size_t>(nodes_[static_cast<std::size_t>(node)].face) >= face_count_;
+  }
   // Edges sorted by source, then target.
   const std::vector<Edge>& edges() const { return edges_; }
   // Indices into edges() of the edges leaving `node`.
@@ -76,22 +86,24 @@ class SegmentGraph {
   // Edges from `from` to the nodes `targets` (sorted), in target order.
   std::vector<Edge> edges_to(const RayShooter& rays, const StateSegment& from, std::int32_t source_id,
                              double theta_max, std::span<const std::size_t> targets) const;
-  // Builds by_start_, runs_ and the faces near each primitive (bounding boxes within the
-  // candidate pad: a superset of the faces a ray's hit point can be that close to).
+  // Builds by_start_, runs_ and the primitives near each primitive (bounding boxes within
+  // the candidate pad: a superset of those a ray's hit point can be that close to).
   void index_candidates(const RayShooter& rays);
   static double candidate_pad(const ConfigurationSpace& cspace);
   // Sets the bit (in `found`, one per node) of every node of `face` meeting [lo - pad, hi + pad].
   void add_nodes_meeting(std::size_t face, double lo, double hi, double pad, std::vector<std::uint64_t>& found) const;
 
   std::vector<Node> nodes_;
+  std::size_t face_count_ = 0;  // faces of dC: primitive ids from here on are arcs
   std::vector<Edge> edges_;
   std::vector<std::size_t> out_offsets_;  // CSR: size nodes + 1
-  std::vector<std::size_t> face_begin_;   // nodes of face f: [face_begin_[f], face_begin_[f+1])
+  std::vector<std::size_t> face_begin_;   // nodes of primitive f: [face_begin_[f], face_begin_[f+1])
   std::vector<std::size_t> by_start_;     // node indices, run by run
   std::vector<Run> runs_;                 // runs of face f: [face_runs_[f], face_runs_[f+1])
   std::vector<std::size_t> face_runs_;
-  std::vector<std::vector<int>> faces_near_face_;  // per face of dC
-  std::vector<std::vector<int>> faces_near_arc_;   // per arc of dC
+  // Per primitive of dC (by primitive id): the faces near it, and the arcs when nodes lie
+  // on arcs, as primitive ids.
+  std::vector<std::vector<int>> primitives_near_;
 };
 
 }  // namespace surecover

@@ -107,8 +107,9 @@ bool region_is_clear(const RayShooter& rays, const Vec2* corners, int count, dou
   rays.primitives_near(lo, hi, near);
   const ConfigurationSpace& cs = rays.cspace();
   for (const PrimitiveRef& ref : near) {
+    const int id = cs.primitive_id(ref);
+    if (id == skip_a || id == skip_b) continue;
     if (ref.is_face()) {
-      if (ref.index == skip_a || ref.index == skip_b) continue;
       const Face& f = cs.faces()[static_cast<std::size_t>(ref.index)];
       if (segment_meets(planes, f.a, f.b)) return false;
     } else if (arc_meets(planes, cs.arcs()[static_cast<std::size_t>(ref.index)])) {
@@ -120,32 +121,54 @@ bool region_is_clear(const RayShooter& rays, const Vec2* corners, int count, dou
 
 std::optional<Transition> next_possible_states(const RayShooter& rays, const StateSegment& from,
                                                double u, double theta_max) {
+  const ConfigurationSpace& cs = rays.cspace();
   const double lo_heading = u - theta_max;
   const double hi_heading = u + theta_max;
   // Both extremal headings (and so all between) must point strictly into C.
   constexpr double kMinSine = 1e-9;
   const Vec2 lo_direction = direction(lo_heading);
   const Vec2 hi_direction = direction(hi_heading);
-  if (lo_direction.dot(from.inward) <= kMinSine || hi_direction.dot(from.inward) <= kMinSine)
+  const bool from_arc = from.face >= 0 && cs.is_arc(from.face);
+  if (from_arc) {
+    // Away from the centre at both ends of the sub-arc (so at every point between).
+    const Arc& arc = cs.arc_of(from.face);
+    for (const Vec2& x : {from.p, from.q}) {
+      const Vec2 radial = (x - arc.centre) / arc.radius;
+      if (lo_direction.dot(radial) <= kMinSine || hi_direction.dot(radial) <= kMinSine) return std::nullopt;
+    }
+  } else if (lo_direction.dot(from.inward) <= kMinSine || hi_direction.dot(from.inward) <= kMinSine) {
     return std::nullopt;
+  }
 
-  // The second ray only when the first lands on a face it could share (most unsafe actions
-  // toward an occluded target end here, at one ray instead of two).
+  // The second ray only when the first lands on a primitive it could share (most unsafe
+  // actions toward an occluded target end here, at one ray instead of two).
   const auto hit_p = rays.shoot(from.q, lo_direction);
-  if (!hit_p || !hit_p->primitive.is_face() || hit_p->primitive.index == from.face) return std::nullopt;
+  if (!hit_p) return std::nullopt;
+  const int face = cs.primitive_id(hit_p->primitive);
+  if (face == from.face) return std::nullopt;
   const auto hit_q = rays.shoot(from.p, hi_direction);
   if (!hit_q || !(hit_p->primitive == hit_q->primitive)) return std::nullopt;
-  const int face = hit_p->primitive.index;
 
-  const ConfigurationSpace& cs = rays.cspace();
-  const Face& g = cs.faces()[static_cast<std::size_t>(face)];
-  const Vec2 gdir = g.unit();
   const Vec2 p2 = hit_p->point;
   const Vec2 q2 = hit_q->point;
   const double tol = cs.tolerance();
-  // Ordering along the landing face (p' first) and both start points on its inner side.
-  if (gdir.dot(q2 - p2) < -tol) return std::nullopt;
-  if (cross(gdir, from.p - g.a) < -tol || cross(gdir, from.q - g.a) < -tol) return std::nullopt;
+  if (hit_p->primitive.is_face()) {
+    const Face& g = cs.faces()[static_cast<std::size_t>(face)];
+    const Vec2 gdir = g.unit();
+    // Ordering along the landing face (p' first) and both start points on its inner side.
+    if (gdir.dot(q2 - p2) < -tol) return std::nullopt;
+    if (cross(gdir, from.p - g.a) < -tol || cross(gdir, from.q - g.a) < -tol) return std::nullopt;
+  } else {
+    // p' before q' along the arc (clockwise about its centre), and the sub-arc facing both
+    // extremal headings: every ray of the step enters the circle on it.
+    const Arc& arc = cs.arc_of(face);
+    if (arc.arc_length_at(angle_of(q2 - arc.centre)) < arc.arc_length_at(angle_of(p2 - arc.centre)) - tol)
+      return std::nullopt;
+    for (const Vec2& x : {p2, q2}) {
+      const Vec2 radial = (x - arc.centre) / arc.radius;
+      if (lo_direction.dot(radial) >= -kMinSine || hi_direction.dot(radial) >= -kMinSine) return std::nullopt;
+    }
+  }
 
   // Quadrilateral p, q', p', q is counter-clockwise for a proper step; check convexity.
   const std::array<Vec2, 4> quad = {from.p, from.q, p2, q2};  // CCW order: p, q, p', q'

@@ -11,33 +11,50 @@
 
 namespace surecover {
 
+//
+// Possible states may also be a sub-arc of an arc of dC (the robot touching a convex corner
+// of W): p and q are then its end points, in the arc's traversal order (C on the left as
+// for faces), and the states are the arc's points between them, not the chord.
 struct StateSegment {
   Vec2 p;
   Vec2 q;
-  // Unit normal pointing into C at the segment (the face's inward normal, or for a known
-  // state on an arc or at a vertex, any direction into C): actions must point to its side.
+  // Unit normal pointing into C at the segment (the face's inward normal, the radial
+  // direction at a sub-arc's middle, or for a known state at a vertex any direction into
+  // C): actions must point to its side.
   Vec2 inward;
-  int face = -1;  // face of dC holding the segment, or -1 (known state off every face)
+  // Primitive of dC holding the states (ConfigurationSpace::primitive_id: a face, or an
+  // arc after the faces), or -1 (a known state off every primitive).
+  int face = -1;
 };
 
 struct Transition {
   Vec2 p;        // = ShootRay(q, u - theta_max)
   Vec2 q;        // = ShootRay(p, u + theta_max)
-  int face = -1;  // the straight face of dC holding [p, q]
+  int face = -1;  // primitive id of the face or arc holding [p, q]
 };
 
 // The next possible-state segment when action u (radians) is safe from `from` with error
 // bound theta_max (radians, in (0, pi/2)); nullopt when the action is unsafe:
-//  - both extremal headings must point strictly into C from the segment,
-//  - p' and q' must lie on one straight face (not an arc), other than from.face,
+//  - both extremal headings must point strictly into C from the segment (from a sub-arc:
+//    away from the arc's centre at both of its ends),
+//  - p' and q' must lie on one primitive other than from.face: a face, or an arc whose
+//    sub-arc p' -> q' faces both extremal headings (every ray enters the circle there),
 //  - the quadrilateral p, q', p', q must be convex and meet no other part of dC and
 //    contain no vertex of C (checked against the quadrilateral shrunk by the cspace
-//    tolerance, so touching at its own corners is allowed).
+//    tolerance, so touching at its own corners is allowed). A source or target sub-arc
+//    bulges into the quadrilateral; no other primitive of dC can lie inside its circle.
+//
+// Why the extremal rays bound the image on an arc as on a face: for a fixed heading, the
+// ray's offset from the circle's centre moves monotonically with the start point (also
+// along a source sub-arc that faces away from the heading), and for a fixed start it moves
+// monotonically with the heading, so each ray crosses the chord p' q' between the extremal
+// ones and, coming from the quadrilateral, crosses the sub-arc first.
 std::optional<Transition> next_possible_states(const RayShooter& rays, const StateSegment& from,
                                                double u, double theta_max);
 
 // True when the convex polygon `corners` (counter-clockwise, 3 or 4 points) shrunk by
-// `margin` metres meets no primitive of dC other than `skip_a` and `skip_b` faces. Throws
+// `margin` metres meets no primitive of dC other than the primitives `skip_a` and `skip_b`
+// (ids as ConfigurationSpace::primitive_id). Throws
 // std::invalid_argument for any other number of corners.
 bool region_is_clear(const RayShooter& rays, const Vec2* corners, int count, double margin,
                      int skip_a, int skip_b);

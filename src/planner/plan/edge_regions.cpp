@@ -4,7 +4,9 @@
 #include "planner/coverage/certainly_covered.h"
 #include "planner/coverage/region_union.h"
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <thread>
 
 namespace surecover {
@@ -13,7 +15,7 @@ CoverageTracker make_coverage_tracker(const Environment& environment, double min
   return CoverageTracker(min_gain, CoverageGrid(environment, spacing));
 }
 
-MultiPolygon certainly_covered_union(const std::vector<StepRegion>& steps, double region_rho,
+MultiPolygon certainly_covered_union(const std::vector<StepRegion>& steps, double margin,
                                      int points_per_circle, bool accumulate, int threads) {
   // Each polygon in its own slot: the order, and so the union, does not depend on threads.
   std::vector<MultiPolygon> polygons(steps.size());
@@ -21,7 +23,7 @@ MultiPolygon certainly_covered_union(const std::vector<StepRegion>& steps, doubl
   const auto work = [&] {
     for (std::size_t i = next++; i < steps.size(); i = next++) {
       const StepRegion& r = steps[i];
-      polygons[i] = certainly_covered(r.p, r.q, r.p2, r.q2, region_rho, points_per_circle);
+      polygons[i] = certainly_covered(r.p, r.q, r.p2, r.q2, r.rho - margin, points_per_circle);
     }
   };
   std::vector<std::thread> pool;

@@ -16,11 +16,17 @@ class EdgeRegions {
   // `graph` must outlive this object. rho: robot radius, metres.
   EdgeRegions(const SegmentGraph& graph, double rho) : graph_(&graph), rho_(rho) {}
 
-  // The analytic region of edge `e`: from the source node's segment to the landing segment.
+  // The analytic region of edge `e`: from the source node's segment to the landing segment
+  // (with the radius arc_step_radius gives when either is a sub-arc).
   StepRegion operator()(std::size_t e) const {
     const Edge& edge = graph_->edges()[e];
     const Node& from = graph_->nodes()[static_cast<std::size_t>(edge.source)];
-    return StepRegion{from.p, from.q, edge.p, edge.q, rho_};
+    const bool from_arc = graph_->on_arc(edge.source);
+    const bool to_arc = graph_->on_arc(edge.target);
+    const double r = from_arc || to_arc
+                         ? arc_step_radius(rho_, (from.q - from.p).norm(), from_arc, (edge.q - edge.p).norm(), to_arc)
+                         : rho_;
+    return StepRegion{from.p, from.q, edge.p, edge.q, r};
   }
   double robot_radius() const { return rho_; }
 
@@ -34,10 +40,10 @@ class EdgeRegions {
 CoverageTracker make_coverage_tracker(const Environment& environment, double min_gain, double spacing);
 
 // The certainly covered region of `steps`: the exact union of their inscribed Theorem-1
-// polygons built with radius `region_rho` (rho minus the planner's margin, planner.h) and
+// polygons built with each step's radius less `margin` (the planner's, planner.h) and
 // `points_per_circle` vertices per circle, on `threads` threads; with `accumulate`, the
 // paper's literal union grown one region at a time (Boost.Geometry). Deterministic.
-MultiPolygon certainly_covered_union(const std::vector<StepRegion>& steps, double region_rho,
+MultiPolygon certainly_covered_union(const std::vector<StepRegion>& steps, double margin,
                                      int points_per_circle, bool accumulate, int threads);
 
 }  // namespace surecover

@@ -117,19 +117,22 @@ PlanResult plan_coverage(const Environment& environment, const PlannerOptions& o
   // keeps the CCR inside the true union whatever they do.
   t0 = Clock::now();
   std::vector<StepRegion> crossed;
-  if (start.first_step) crossed.push_back({start.state->p, start.state->q, start.first_step->p, start.first_step->q, rho});
+  if (start.first_step) {
+    const bool to_arc = graph.on_arc(start.first_step->target);
+    const double r = arc_step_radius(rho, 0.0, false, (start.first_step->q - start.first_step->p).norm(), to_arc);
+    crossed.push_back({start.state->p, start.state->q, start.first_step->p, start.first_step->q, r});
+  }
   for (const std::size_t e : route.crossed) crossed.push_back(regions(e));
-  const double region_rho = rho - kRegionMarginPerSize * environment.scale();
+  const double margin = kRegionMarginPerSize * environment.scale();
   result.regions_built = crossed.size();
-  result.ccr = certainly_covered_union(crossed, region_rho, options.points_per_circle, options.reference, options.threads);
+  result.ccr = certainly_covered_union(crossed, margin, options.points_per_circle, options.reference, options.threads);
   result.ccr_area = area(result.ccr);
   phase_done("union", t0);
 
   // Steps, the start state and the nominal path length.
   if (result.start_node >= 0) {
     result.start_component_nodes = components.size_of_node(result.start_node);
-    const Node& n = graph.nodes()[static_cast<std::size_t>(result.start_node)];
-    if (!options.start) result.start = 0.5 * (n.p + n.q);
+    if (!options.start) result.start = middle_state(graph.nodes()[static_cast<std::size_t>(result.start_node)], cs);
   }
   if (start.state) {
     result.start = start.state->p;
@@ -143,6 +146,8 @@ PlanResult plan_coverage(const Environment& environment, const PlannerOptions& o
   std::vector<double> headings;
   if (start.first_step) {
     result.steps.push_back({start.first_step->u, start.state->p, start.state->q, start.first_step->p, start.first_step->q});
+    if (graph.on_arc(start.first_step->target))
+      result.steps.back().to_arc_centre = cs.arc_of(graph.nodes()[static_cast<std::size_t>(start.first_step->target)].face).centre;
     step_regions.push_back(crossed.front());
     first_time.push_back(true);
   }
@@ -151,6 +156,9 @@ PlanResult plan_coverage(const Environment& environment, const PlannerOptions& o
     const Edge& edge = graph.edges()[e];
     const Node& from = graph.nodes()[static_cast<std::size_t>(edge.source)];
     result.steps.push_back({edge.u, from.p, from.q, edge.p, edge.q});
+    if (graph.on_arc(edge.source)) result.steps.back().from_arc_centre = cs.arc_of(from.face).centre;
+    if (graph.on_arc(edge.target))
+      result.steps.back().to_arc_centre = cs.arc_of(graph.nodes()[static_cast<std::size_t>(edge.target)].face).centre;
     step_regions.push_back(regions(e));
     first_time.push_back(!seen[e]);
     seen[e] = true;

@@ -40,7 +40,7 @@ constexpr std::size_t kTravelArcs = 12;
 constexpr double kToleranceSpent = 0.5;
 
 Vec2 middle(const Vec2& a, const Vec2& b) { return 0.5 * (a + b); }
-double length_of(const Node& n) { return (n.q - n.p).norm(); }
+double length_of(const Node& n) { return n.length; }
 
 // What the router ranks edges by.
 struct EdgeMeasures {

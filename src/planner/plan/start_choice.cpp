@@ -49,7 +49,7 @@ StartChoice choose_start(const ConditionedMap& map, const SegmentGraph& graph,
       for (std::size_t v = 0; v < graph.nodes().size(); ++v) {
         const Node& n = graph.nodes()[v];
         if (n.face != at.state.face) continue;
-        if (s >= n.start - cs.tolerance() && s <= n.start + (n.q - n.p).norm() + cs.tolerance())
+        if (s >= n.start - cs.tolerance() && s <= n.start + n.length + cs.tolerance())
           containing.push_back(static_cast<int>(v));
       }
     }

@@ -75,6 +75,7 @@ TEST(GraphBuilder, AdaptiveGraphKeepsThePapersNodesAndAddsWithinItsBudget) {
   const SegmentGraph paper = build_graph(map.rays(), settings(GraphKind::kPaper), 2 * kDeg, 2, &paper_report);
   GraphSettings a = settings(GraphKind::kAdaptive);
   a.adaptive.min_extra_nodes = 0;  // the budget alone: node_budget x layer nodes
+  a.adaptive.later_round_extra = 0.0;  // and no second round beyond it
   const SegmentGraph adaptive = build_graph(map.rays(), a, 2 * kDeg, 2, &adaptive_report);
   EXPECT_EQ(paper_report.layer_nodes, paper.nodes().size());
   EXPECT_EQ(paper_report.face_nodes + paper_report.corner_nodes + paper_report.landing_nodes, 0u);
@@ -104,6 +105,18 @@ TEST(GraphBuilder, AdaptiveGraphKeepsThePapersNodesAndAddsWithinItsBudget) {
   const SegmentGraph smaller = build_graph(map.rays(), a, 2 * kDeg, 2, &smaller_report);
   EXPECT_LT(smaller.nodes().size(), adaptive.nodes().size());
   EXPECT_LE(static_cast<double>(smaller.nodes().size() - smaller_report.arc_nodes), 1.5 * paper.nodes().size());
+  // With the default extra a second round grows beyond the filled budget, by at most that
+  // share of the first round's nodes (and its own arc nodes).
+  a.adaptive.node_budget = 3.0;
+  a.adaptive.later_round_extra = 0.25;
+  GraphReport two_report;
+  const SegmentGraph two = build_graph(map.rays(), a, 2 * kDeg, 2, &two_report);
+  EXPECT_EQ(adaptive_report.landing_rounds, 1);
+  EXPECT_EQ(two_report.landing_rounds, 2);
+  EXPECT_GT(two.nodes().size(), adaptive.nodes().size());
+  const double first_round = static_cast<double>(adaptive_report.landing_nodes);
+  EXPECT_LE(static_cast<double>(two.nodes().size() - adaptive.nodes().size()),
+            (1.0 + a.adaptive.arc_share) * 0.25 * first_round + 1.0);
 }
 
 TEST(GraphBuilder, FacesShorterThanEveryLayerGetSegments) {
@@ -225,6 +238,12 @@ TEST(GraphBuilder, BadSettingsAreRefused) {
   EXPECT_THROW(validate_graph_settings(s), std::invalid_argument);
   s = GraphSettings{};
   s.layers.clear();
+  EXPECT_THROW(validate_graph_settings(s), std::invalid_argument);
+  s = GraphSettings{};
+  s.adaptive.arc_share = -1;
+  EXPECT_THROW(validate_graph_settings(s), std::invalid_argument);
+  s = GraphSettings{};
+  s.adaptive.later_round_extra = std::nan("");
   EXPECT_THROW(validate_graph_settings(s), std::invalid_argument);
   EXPECT_EQ(parse_graph_kind("paper"), GraphKind::kPaper);
   EXPECT_EQ(parse_graph_kind("adaptive"), GraphKind::kAdaptive);

@@ -29,6 +29,9 @@ void validate_graph_settings(const GraphSettings& s) {
     throw std::invalid_argument("landing rounds must be between 0 and 8");
   if (!(a.min_segment > 0.0) || !std::isfinite(a.min_segment))
     throw std::invalid_argument("min segment must be a positive number of metres");
+  if (!(a.arc_share >= 0.0 && a.arc_share <= 10.0)) throw std::invalid_argument("arc share must be between 0 and 10");
+  if (!(a.later_round_extra >= 0.0 && a.later_round_extra <= 10.0))
+    throw std::invalid_argument("later round extra must be between 0 and 10");
 }
 
 SegmentGraph build_graph(const RayShooter& rays, const GraphSettings& settings, double theta_max, int threads,
@@ -66,7 +69,12 @@ SegmentGraph build_graph(const RayShooter& rays, const GraphSettings& settings, 
       }
     }
     std::size_t sources = 0;
-    for (int round = 0; round < a.landing_rounds && nodes.size() < budget; ++round) {
+    std::size_t landed_before = 0;  // nodes the previous round added
+    for (int round = 0; round < a.landing_rounds; ++round) {
+      // A later round grows from the nodes the one before placed (beyond a door the robot
+      // has just passed): it may add a share of them beyond the budget.
+      if (round > 0) budget += static_cast<std::size_t>(a.later_round_extra * static_cast<double>(landed_before));
+      if (nodes.size() >= budget) break;
       LandingSettings ls;
       ls.theta_max = theta_max;
       ls.min_segment = a.min_segment;
@@ -76,6 +84,7 @@ SegmentGraph build_graph(const RayShooter& rays, const GraphSettings& settings, 
       ls.arc_segments = a.arc_segments;
       std::vector<Node> landed = landing_segments(rays, nodes, sources, ls);
       if (landed.empty()) break;
+      landed_before = landed.size();
       // Arc nodes come on top of the budget (up to arc_share of what the round may add).
       for (const Node& n : landed) budget += cs.is_arc(n.face) ? 1 : 0;
       sources = nodes.size();

@@ -31,7 +31,10 @@ struct AdaptiveGraphSettings {
   bool arc_segments = true;      // landing segments on arcs of dC (the robot at a corner)
   // Arc nodes are placed beyond the node budget: each round at most this share of the
   // face nodes it may add.
-  double arc_share = 0.5;
+  double arc_share = 1.0;
+  // Each landing round after the first may add this share of the nodes the round before
+  // added, beyond the budget (so that a second round happens when the first fills it).
+  double later_round_extra = 0.25;
 };
 
 struct GraphSettings {

@@ -424,15 +424,19 @@ namespace surecover {
 namespace {
 
 TEST(RegionUnion, AOneUnitTurnBackIsMergedAway) {
-  // A ring that turns back by about one integer unit of the union's frame (5e-15 m over a
-  // 10 m box) at (5, 5): Boost.Geometry calls that a spike, so the union drops it.
-  Polygon p;
-  p.outer = {{0, 0}, {10, 0}, {10, 10}, {5.0, 5.0}, {5.0 + 6e-15, 5.0 + 1e-16}, {0, 10}};
-  const MultiPolygon u = union_all({MultiPolygon{p}}, 1);
-  ASSERT_EQ(u.size(), 1u);
+  // From a paper-batch CCR that Boost.Geometry refused ("spike"): along a nearly straight
+  // boundary, one vertex a unit of the union's frame (1.4e-14 m here: the far triangle makes
+  // the frame 21 m across) past its neighbour, then on in the old direction.
+  Polygon wedge;
+  wedge.outer = {{12.8786, 7.9306}, {12.8710, 7.9368}, {12.8670, 7.9396}, {12.8670 + 1.5e-14, 7.9396},
+                 {12.8551, 7.9482}, {12.8460, 7.9500}, {12.8600, 7.9300}};
+  Polygon far;
+  far.outer = {{-8, -8}, {-7.9, -8}, {-7.9, -7.9}};
+  const MultiPolygon u = union_all({MultiPolygon{wedge}, MultiPolygon{far}}, 1);
+  ASSERT_EQ(u.size(), 2u);
   std::string reason;
   EXPECT_TRUE(boost::geometry::is_valid(bgx::to_boost(u), reason)) << reason;
-  EXPECT_NEAR(area(u), 75.0, 1e-9);
+  EXPECT_NEAR(area(u), area(MultiPolygon{wedge}) + 0.005, 1e-9);
 }
 
 TEST(ArcStepRadius, SubArcsLoseTheirLargerSagitta) {

@@ -50,7 +50,7 @@ void expect_edges_land_in_targets(const SegmentGraph& g, const ConfigurationSpac
       const Arc& arc = cs.arc_of(t.face);
       for (const Vec2& x : {e.p, e.q}) {
         EXPECT_NEAR((x - arc.centre).norm(), arc.radius, 1e-9) << what;
-        const double along = arc.arc_length_at(angle_of(x - arc.centre));
+        const double along = arc.arc_length_of(x);
         EXPECT_GE(along, t.start - 1e-9) << what;
         EXPECT_LE(along, t.start + t.length + 1e-9) << what;
       }
@@ -197,8 +197,8 @@ TEST(GraphBuilder, LandingSegmentsOnArcsLieOnTheirArcsAndCanBeTurnedOff) {
     const Arc& arc = cs.arc_of(n.face);
     EXPECT_NEAR((n.p - arc.centre).norm(), arc.radius, 1e-9);
     EXPECT_NEAR((n.q - arc.centre).norm(), arc.radius, 1e-9);
-    EXPECT_NEAR(arc.arc_length_at(angle_of(n.p - arc.centre)), n.start, 1e-9);
-    EXPECT_NEAR(arc.arc_length_at(angle_of(n.q - arc.centre)), n.start + n.length, 1e-9);
+    EXPECT_NEAR(arc.arc_length_of(n.p), n.start, 1e-9);
+    EXPECT_NEAR(arc.arc_length_of(n.q), n.start + n.length, 1e-9);
     EXPECT_GE(n.start, -1e-9);
     EXPECT_LE(n.start + n.length, arc.length() + 1e-9);
     edge_from_arc = edge_from_arc || !g.out_edges(static_cast<int>(v)).empty();

@@ -42,6 +42,15 @@ bool on_segment(const Vec2& x, const Vec2& p, const Vec2& q, double tol) {
   return (p + t * d - x).norm() <= tol;
 }
 
+// Violations the independent simulator finds in the plan (10 random trials of each policy,
+// 300 region points).
+int simulator_violations(const Environment& env, const PlannerOptions& options, const PlanResult& r) {
+  sim::ValidationOptions v;
+  v.random_trials = 10;
+  v.region_points = 300;
+  return sim::validate_plan(testing::claimed_plan(env, options, r), v).violation_count;
+}
+
 // Whether x lies within `tol` metres of the states of a step's source: the segment [p, q],
 // or with an arc centre the shorter arc of radius `rho` from p to q.
 bool in_source(const Vec2& x, const PlanStep& s, double rho, double tol) {
@@ -165,10 +174,7 @@ TEST(TourRouter, ADoorBetweenTwoRoomsIsPassed) {
     }
   EXPECT_GT(left, samples / 2);
   EXPECT_GT(right, samples / 2) << "the door is not passed: " << right << " of " << samples << " points";
-  sim::ValidationOptions v;
-  v.random_trials = 10;
-  v.region_points = 300;
-  EXPECT_EQ(sim::validate_plan(testing::claimed_plan(map.environment, options, r), v).violation_count, 0);
+  EXPECT_EQ(simulator_violations(map.environment, options, r), 0);
 }
 
 // A door 0.65 m wide beside the rooms' common side wall (0.05 m of C across, 0.65 m long:
@@ -188,10 +194,7 @@ TEST(TourRouter, ATightDoorBesideASideWallIsPassed) {
     }
   EXPECT_GT(lower, samples * 3 / 4);
   EXPECT_GT(upper, samples * 3 / 4) << "the door is not passed: " << upper << " of " << samples << " points";
-  sim::ValidationOptions v;
-  v.random_trials = 10;
-  v.region_points = 300;
-  EXPECT_EQ(sim::validate_plan(testing::claimed_plan(map.environment, options, r), v).violation_count, 0);
+  EXPECT_EQ(simulator_violations(map.environment, options, r), 0);
 }
 
 TEST(TourRouter, DoorsInLineArePassedByWayOfTheJambsCorner) {
@@ -205,10 +208,7 @@ TEST(TourRouter, DoorsInLineArePassedByWayOfTheJambsCorner) {
   const PlanResult r = plan_coverage(map.environment, options);
   EXPECT_GT(r.coverage_ratio, 0.9);
   EXPECT_TRUE(std::any_of(r.steps.begin(), r.steps.end(), [](const PlanStep& s) { return s.to_arc_centre.has_value(); }));
-  sim::ValidationOptions v;
-  v.random_trials = 10;
-  v.region_points = 300;
-  EXPECT_EQ(sim::validate_plan(testing::claimed_plan(map.environment, options, r), v).violation_count, 0);
+  EXPECT_EQ(simulator_violations(map.environment, options, r), 0);
   options.graph.adaptive.arc_segments = false;
   const PlanResult faces_only = plan_coverage(map.environment, options);
   EXPECT_LT(faces_only.coverage_ratio, 0.5);
@@ -226,10 +226,7 @@ TEST(TourRouter, AStartWhoseComponentsAreSingleNodesStillMoves) {
   EXPECT_EQ(r.start_component_nodes, 1u);
   ASSERT_FALSE(r.steps.empty());
   EXPECT_GT(r.coverage_ratio, 0.0);
-  sim::ValidationOptions v;
-  v.random_trials = 10;
-  v.region_points = 300;
-  EXPECT_EQ(sim::validate_plan(testing::claimed_plan(map.environment, options, r), v).violation_count, 0);
+  EXPECT_EQ(simulator_violations(map.environment, options, r), 0);
 }
 
 TEST(TourRouter, BadSettingsAreRefused) {

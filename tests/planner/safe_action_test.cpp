@@ -142,8 +142,8 @@ TEST(SafeAction, RaysIntoAConvexCornerLandOnItsArcBetweenTheExtremalRays) {
   EXPECT_NEAR((t->p - arc.centre).norm(), 0.3, 1e-9);
   EXPECT_NEAR((t->q - arc.centre).norm(), 0.3, 1e-9);
   // p' comes first along the arc (clockwise about the corner).
-  const double sp = arc.arc_length_at(angle_of(t->p - arc.centre));
-  const double sq = arc.arc_length_at(angle_of(t->q - arc.centre));
+  const double sp = arc.arc_length_of(t->p);
+  const double sq = arc.arc_length_of(t->q);
   EXPECT_LT(sp, sq);
   // Every ray of the step, from any start and with any admissible heading, first meets dC
   // on the sub-arc from p' to q'.
@@ -153,7 +153,7 @@ TEST(SafeAction, RaysIntoAConvexCornerLandOnItsArcBetweenTheExtremalRays) {
       const auto hit = c.w.rays.shoot(x, std::numbers::pi / 2 + theta * (0.2 * k - 1.0));
       ASSERT_TRUE(hit);
       ASSERT_EQ(c.w.cs.primitive_id(hit->primitive), c.arc);
-      const double s = arc.arc_length_at(angle_of(hit->point - arc.centre));
+      const double s = arc.arc_length_of(hit->point);
       EXPECT_GE(s, sp - 1e-9);
       EXPECT_LE(s, sq + 1e-9);
     }
@@ -166,8 +166,7 @@ TEST(SafeAction, FromASubArcOnlyHeadingsAwayFromTheCornerAreSafe) {
   const double theta = 0.5 * kDeg;
   const auto landed = next_possible_states(c.w.rays, c.w.bottom(4.34, 4.36), std::numbers::pi / 2, theta);
   ASSERT_TRUE(landed);
-  const Vec2 middle = arc.point_at_length(0.5 * (arc.arc_length_at(angle_of(landed->p - arc.centre)) +
-                                                 arc.arc_length_at(angle_of(landed->q - arc.centre))));
+  const Vec2 middle = arc.point_at_length(0.5 * (arc.arc_length_of(landed->p) + arc.arc_length_of(landed->q)));
   const StateSegment on_arc{landed->p, landed->q, (middle - arc.centre) / 0.3, c.arc};
   // Straight down, back to the bottom face: away from the corner at every state.
   const auto back = next_possible_states(c.w.rays, on_arc, -std::numbers::pi / 2, theta);

@@ -36,6 +36,8 @@ struct Arc {
   // Arc length (metres) from first() to the point at `angle`, along the traversal; angles
   // just outside the range map to just below 0 or just above length().
   double arc_length_at(double angle) const;
+  // The same for the direction from the centre to `point`.
+  double arc_length_of(const Vec2& point) const { return arc_length_at(angle_of(point - centre)); }
   double length() const { return radius * sweep; }
   Vec2 point_at_length(double s) const { return point_at(start - s / radius); }
 };

@@ -171,14 +171,14 @@ std::vector<Node> landing_segments(const RayShooter& rays, const std::vector<Nod
         const auto t = next_possible_states(rays, from, base + rel, theta);
         if (!t) continue;
         const bool on_arc = cs.is_arc(t->face);
-        if (on_arc && !s.arc_segments) continue;
+        if (on_arc && s.max_new_on_arcs == 0) continue;
         const double g_length = cs.primitive_length(t->face);
         double s0 = 0.0;
         double s1 = 0.0;
         if (on_arc) {
           const Arc& arc = cs.arc_of(t->face);
-          s0 = std::max(0.0, arc.arc_length_at(angle_of(t->p - arc.centre)));
-          s1 = std::min(g_length, arc.arc_length_at(angle_of(t->q - arc.centre)));
+          s0 = std::max(0.0, arc.arc_length_of(t->p));
+          s1 = std::min(g_length, arc.arc_length_of(t->q));
         } else {
           const Face& g = faces[static_cast<std::size_t>(t->face)];
           s0 = std::max(0.0, g.unit().dot(t->p - g.a));

@@ -29,9 +29,7 @@ struct LandingSettings {
   // many times its length.
   double snug = 1.5;
   std::size_t max_new = 0;    // at most this many new nodes on faces
-  std::size_t max_new_on_arcs = 0;  // and at most this many on arcs
-  // Images on arcs of dC (the robot touching a convex corner of W) become nodes too.
-  bool arc_segments = true;
+  std::size_t max_new_on_arcs = 0;  // and at most this many on arcs (0: images on arcs are skipped)
   int threads = 1;
 };
 

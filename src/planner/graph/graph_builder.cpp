@@ -81,15 +81,16 @@ SegmentGraph build_graph(const RayShooter& rays, const GraphSettings& settings, 
       ls.max_new = budget - nodes.size();
       ls.max_new_on_arcs = a.arc_segments ? static_cast<std::size_t>(a.arc_share * static_cast<double>(ls.max_new)) : 0;
       ls.threads = threads;
-      ls.arc_segments = a.arc_segments;
       std::vector<Node> landed = landing_segments(rays, nodes, sources, ls);
       if (landed.empty()) break;
       landed_before = landed.size();
       // Arc nodes come on top of the budget (up to arc_share of what the round may add).
-      for (const Node& n : landed) budget += cs.is_arc(n.face) ? 1 : 0;
+      const auto on_arcs = static_cast<std::size_t>(
+          std::count_if(landed.begin(), landed.end(), [&](const Node& n) { return cs.is_arc(n.face); }));
+      budget += on_arcs;
+      r.arc_nodes += on_arcs;
       sources = nodes.size();
       append(std::move(landed), r.landing_nodes);
-      for (std::size_t k = sources; k < nodes.size(); ++k) r.arc_nodes += cs.is_arc(nodes[k].face) ? 1 : 0;
       ++r.landing_rounds;
     }
     // SegmentGraph::build takes nodes grouped by face.

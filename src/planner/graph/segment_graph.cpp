@@ -58,7 +58,7 @@ Vec2 middle_state(const Node& n, const ConfigurationSpace& cspace) {
 StateSegment state_of(const Node& n, const ConfigurationSpace& cspace) {
   if (cspace.is_arc(n.face)) {
     const Arc& arc = cspace.arc_of(n.face);
-    return {n.p, n.q, (arc.point_at_length(n.start + 0.5 * n.length) - arc.centre) / arc.radius, n.face};
+    return {n.p, n.q, (middle_state(n, cspace) - arc.centre) / arc.radius, n.face};
   }
   return {n.p, n.q, cspace.faces()[static_cast<std::size_t>(n.face)].inward_normal(), n.face};
 }
@@ -134,8 +134,8 @@ std::vector<Edge> SegmentGraph::edges_to(const RayShooter& rays, const StateSegm
       double sq = 0.0;
       if (on_arc) {
         const Arc& arc = cs.arc_of(target.face);
-        sp = arc.arc_length_at(angle_of(next->p - arc.centre));
-        sq = arc.arc_length_at(angle_of(next->q - arc.centre));
+        sp = arc.arc_length_of(next->p);
+        sq = arc.arc_length_of(next->q);
       } else {
         sp = gdir.dot(next->p - faces[g].a);
         sq = gdir.dot(next->q - faces[g].a);
@@ -217,7 +217,7 @@ std::vector<std::size_t> SegmentGraph::reachable_candidates(const RayShooter& ra
         if (cs.is_arc(g)) {
           const Arc& arc = cs.arc_of(g);
           if (std::abs((hit->point - arc.centre).norm() - arc.radius) > pad) continue;
-          s = arc.arc_length_at(angle_of(hit->point - arc.centre));
+          s = arc.arc_length_of(hit->point);
           if (s < -pad || s > arc.length() + pad) continue;
         } else {
           const Face& face = cs.faces()[static_cast<std::size_t>(g)];

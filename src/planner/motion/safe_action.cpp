@@ -162,7 +162,7 @@ std::optional<Transition> next_possible_states(const RayShooter& rays, const Sta
     // p' before q' along the arc (clockwise about its centre), and the sub-arc facing both
     // extremal headings: every ray of the step enters the circle on it.
     const Arc& arc = cs.arc_of(face);
-    if (arc.arc_length_at(angle_of(q2 - arc.centre)) < arc.arc_length_at(angle_of(p2 - arc.centre)) - tol)
+    if (arc.arc_length_of(q2) < arc.arc_length_of(p2) - tol)
       return std::nullopt;
     for (const Vec2& x : {p2, q2}) {
       const Vec2 radial = (x - arc.centre) / arc.radius;

@@ -1,8 +1,8 @@
 // Purpose: what the adaptive graph's mechanisms and its node budget buy, measured one by
 // one (docs/PLANNER.md, "Measurements"). For each map at one error bound it plans with the
 // tour router on: the paper graph; the layers plus face segments; plus corner segments;
-// plus one, then two rounds of landing segments, then landing segments on arcs too (the
-// default), each at the default budget; then the default mechanisms at node budgets 1,
+// plus one, then two rounds of landing segments, then landing segments on arcs too, then a
+// third round (the default), each at the default budget; then the default mechanisms at node budgets 1,
 // 1.5, 2, 3 and 5 (no minimum of extra nodes). Writes OUT_STEM.csv (one row per plan) and, from the budget rows, two charts
 // with our own chart code: coverage ratio against nodes (OUT_STEM_coverage.{svg,png}) and
 // planning time against nodes (OUT_STEM_time.{svg,png}).
@@ -48,7 +48,9 @@ std::vector<Variant> mechanism_variants() {
   g.adaptive.landing_rounds = 2;
   v.push_back({"+ landing (2 rounds)", g});
   g.adaptive.arc_segments = true;
-  v.push_back({"+ landing on arcs (default)", g});
+  v.push_back({"+ landing on arcs (2 rounds)", g});
+  g.adaptive.landing_rounds = 3;
+  v.push_back({"+ a third round (default)", g});
   return v;
 }
 

@@ -109,6 +109,7 @@ TEST(GraphBuilder, AdaptiveGraphKeepsThePapersNodesAndAddsWithinItsBudget) {
   // share of the first round's nodes (and its own arc nodes).
   a.adaptive.node_budget = 3.0;
   a.adaptive.later_round_extra = 0.25;
+  a.adaptive.landing_rounds = 2;
   GraphReport two_report;
   const SegmentGraph two = build_graph(map.rays(), a, 2 * kDeg, 2, &two_report);
   EXPECT_EQ(adaptive_report.landing_rounds, 1);
@@ -117,6 +118,16 @@ TEST(GraphBuilder, AdaptiveGraphKeepsThePapersNodesAndAddsWithinItsBudget) {
   const double first_round = static_cast<double>(adaptive_report.landing_nodes);
   EXPECT_LE(static_cast<double>(two.nodes().size() - adaptive.nodes().size()),
             (1.0 + a.adaptive.arc_share) * 0.25 * first_round + 1.0);
+  // A third round (the default) grows from the second's nodes, by at most that share of them.
+  a.adaptive.landing_rounds = 3;
+  GraphReport three_report;
+  const SegmentGraph three = build_graph(map.rays(), a, 2 * kDeg, 2, &three_report);
+  EXPECT_EQ(three_report.landing_rounds, 3);
+  EXPECT_GT(three.nodes().size(), two.nodes().size());
+  const double second_round = static_cast<double>(two_report.landing_nodes - adaptive_report.landing_nodes);
+  EXPECT_LE(static_cast<double>(three.nodes().size() - two.nodes().size()),
+            (1.0 + a.adaptive.arc_share) * 0.25 * second_round + 1.0);
+  expect_edges_land_in_targets(three, map.cspace(), "l_shape adaptive, three rounds");
 }
 
 TEST(GraphBuilder, FacesShorterThanEveryLayerGetSegments) {

@@ -39,10 +39,14 @@ void expect_first_empty_last_ccr(const testing::DecodedVideo& video, const Anima
   EXPECT_LT(covered_pixels(video.frames.front(), r, tolerance), 2e-3 * 18.24 * scale2) << "the first frame covers nothing";
   const double expected = ccr_area() * scale2;
   EXPECT_NEAR(covered_pixels(video.frames.back(), r, tolerance), expected, 0.01 * expected) << "the last frame is the CCR";
-  // Half way the coverage is partial.
-  const double middle = covered_pixels(video.frames[video.frames.size() / 2], r, tolerance);
-  EXPECT_GT(middle, 0.05 * expected);
-  EXPECT_LT(middle, 0.99 * expected);
+  // Some frame between shows it partial (a tour may reach most of its CCR early, so no
+  // particular frame is; the robot's disk and lossy coding move counts by a few percent).
+  bool partial = false;
+  for (const testing::Image& frame : video.frames) {
+    const double covered = covered_pixels(frame, r, tolerance);
+    partial = partial || (covered > 0.05 * expected && covered < 0.95 * expected);
+  }
+  EXPECT_TRUE(partial) << "some frame shows the coverage partial";
 }
 
 TEST(AnimateRun, Mp4HasTheFramesOfTheSettingsAndEndsOnTheCcr) {

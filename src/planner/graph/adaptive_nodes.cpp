@@ -185,9 +185,10 @@ std::vector<Node> landing_segments(const RayShooter& rays, const std::vector<Nod
           s1 = std::min(g_length, g.unit().dot(t->q - g.a));
         }
         if (s1 - s0 < s.min_segment) {  // widen to the shortest segment, inside the primitive
-          const double mid = std::clamp(0.5 * (s0 + s1), 0.5 * s.min_segment, g_length - 0.5 * s.min_segment);
-          s0 = std::max(0.0, mid - 0.5 * s.min_segment);
-          s1 = std::min(g_length, mid + 0.5 * s.min_segment);
+          const double half = 0.5 * std::min(s.min_segment, g_length);
+          const double mid = std::clamp(0.5 * (s0 + s1), half, g_length - half);
+          s0 = std::max(0.0, mid - half);
+          s1 = std::min(g_length, mid + half);
         }
         const double length = s1 - s0;
         // On an arc no node may hold it yet: ranked against the whole arc instead.
@@ -220,18 +221,19 @@ std::vector<Node> landing_segments(const RayShooter& rays, const std::vector<Nod
   });
   all.erase(std::unique(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) { return a.key() == b.key(); }),
             all.end());
-  std::stable_sort(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
-  // Faces and arcs each up to their own limit, faces first.
+  // Faces and arcs each up to their own limit, faces first; within each, highest score
+  // first and then by key (a total order: only the ones taken need sorting).
   std::vector<Node> out;
-  for (const bool arcs : {false, true}) {
-    std::size_t taken = 0;
-    const std::size_t limit = arcs ? s.max_new_on_arcs : s.max_new;
-    for (const Candidate& c : all) {
-      if (taken == limit) break;
-      if (cs.is_arc(c.face) != arcs) continue;
-      out.push_back(node_on_primitive(cs, c.face, c.s0, c.s1, kLandingLayer + c.level));
-      ++taken;
-    }
+  const auto by_score = [](const Candidate& a, const Candidate& b) {
+    return a.score != b.score ? a.score > b.score : a.key() < b.key();
+  };
+  const auto arcs_begin =
+      std::stable_partition(all.begin(), all.end(), [&](const Candidate& c) { return !cs.is_arc(c.face); });
+  for (const auto& [first, last, limit] : {std::tuple{all.begin(), arcs_begin, s.max_new},
+                                           std::tuple{arcs_begin, all.end(), s.max_new_on_arcs}}) {
+    const auto taken = first + static_cast<std::ptrdiff_t>(std::min<std::size_t>(limit, static_cast<std::size_t>(last - first)));
+    std::partial_sort(first, taken, last, by_score);
+    for (auto c = first; c != taken; ++c) out.push_back(node_on_primitive(cs, c->face, c->s0, c->s1, kLandingLayer + c->level));
   }
   return out;
 }

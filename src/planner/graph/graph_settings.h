@@ -24,7 +24,7 @@ struct AdaptiveGraphSettings {
   // And no more nodes than make about this many edges: a graph's edges grow with the square
   // of its nodes on the same faces, estimated from a sample of the first nodes' edges.
   std::size_t max_edges = 600000;
-  int landing_rounds = 2;        // rounds of landing segments (0: none)
+  int landing_rounds = 3;        // rounds of landing segments (0: none)
   double min_segment = 0.02;     // metres: the shortest segment placed
   bool face_segments = true;     // faces shorter than the smallest layer get segments
   bool corner_segments = true;   // short segments ending where two faces meet
@@ -33,7 +33,7 @@ struct AdaptiveGraphSettings {
   // face nodes it may add.
   double arc_share = 1.0;
   // Each landing round after the first may add this share of the nodes the round before
-  // added, beyond the budget (so that a second round happens when the first fills it).
+  // added, beyond the budget (so that later rounds happen when the first fills it).
   double later_round_extra = 0.25;
 };
 

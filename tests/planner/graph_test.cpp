@@ -3,6 +3,7 @@
 #include "planner/graph/heading_interval.h"
 #include "planner/graph/layers.h"
 #include "planner/graph/segment_graph.h"
+#include "planner/plan/components.h"
 #include "planner/plan/reachability.h"
 
 #include "io/map_reader.h"
@@ -211,9 +212,8 @@ TEST(Reachability, SearchAndFloydWarshallAgree) {
   const ConfigurationSpace cs = room_cspace(env);
   const RayShooter rays(cs);
   const SegmentGraph g = SegmentGraph::build(rays, place_layers(cs, table_one_layers()), {1.5 * kDeg, 2});
-  int count = 0;
-  const std::vector<int> scc = strongly_connected_components(g, &count);
-  ASSERT_GT(count, 1);
+  const GraphComponents scc(g);
+  ASSERT_GT(scc.count(), 1);
   const std::vector<int> hops = floyd_warshall(g);
   for (const int start : {0, static_cast<int>(g.nodes().size()) / 2}) {
     const Reachability bfs = Reachability::by_search(g, start);
@@ -222,7 +222,7 @@ TEST(Reachability, SearchAndFloydWarshallAgree) {
       ASSERT_EQ(bfs.from_start(v), fw.from_start(v));
       ASSERT_EQ(bfs.to_start(v), fw.to_start(v));
       // Same SCC as the start <=> reachable both ways.
-      EXPECT_EQ(scc[static_cast<std::size_t>(v)] == scc[static_cast<std::size_t>(start)],
+      EXPECT_EQ(scc.of(v) == scc.of(start),
                 bfs.from_start(v) && bfs.to_start(v));
       if (bfs.from_start(v)) {
         const auto path = bfs.path_from_start(v);

@@ -1,4 +1,4 @@
-// Purpose: BFS, Floyd-Warshall and Tarjan on the segment graph's CSR edges.
+// Purpose: BFS and Floyd-Warshall on the segment graph's CSR edges.
 #include "planner/plan/reachability.h"
 
 #include <algorithm>
@@ -122,56 +122,6 @@ std::vector<std::size_t> Reachability::path_to_start(int node) const {
     v = (*graph_edges_)[static_cast<std::size_t>(e)].target;
   }
   return path;
-}
-
-std::vector<int> strongly_connected_components(const SegmentGraph& graph, int* count) {
-  const int n = static_cast<int>(graph.nodes().size());
-  std::vector<int> index(static_cast<std::size_t>(n), -1), low(static_cast<std::size_t>(n), 0),
-      component(static_cast<std::size_t>(n), -1);
-  std::vector<bool> on_stack(static_cast<std::size_t>(n), false);
-  std::vector<int> stack;
-  struct Frame { int v; std::size_t next; };
-  std::vector<Frame> call;
-  int counter = 0;
-  int components = 0;
-  for (int root = 0; root < n; ++root) {
-    if (index[static_cast<std::size_t>(root)] >= 0) continue;
-    call.push_back({root, 0});
-    while (!call.empty()) {
-      Frame& f = call.back();
-      const auto v = static_cast<std::size_t>(f.v);
-      if (f.next == 0 && index[v] < 0) {
-        index[v] = low[v] = counter++;
-        stack.push_back(f.v);
-        on_stack[v] = true;
-      }
-      const auto out = graph.out_edges(f.v);
-      if (f.next < out.size()) {
-        const auto w = static_cast<std::size_t>(out[f.next++].target);
-        if (index[w] < 0) call.push_back({static_cast<int>(w), 0});
-        else if (on_stack[w]) low[v] = std::min(low[v], index[w]);
-        continue;
-      }
-      if (low[v] == index[v]) {
-        while (true) {
-          const int w = stack.back();
-          stack.pop_back();
-          on_stack[static_cast<std::size_t>(w)] = false;
-          component[static_cast<std::size_t>(w)] = components;
-          if (w == f.v) break;
-        }
-        ++components;
-      }
-      const int finished = f.v;
-      call.pop_back();
-      if (!call.empty()) {
-        const auto parent = static_cast<std::size_t>(call.back().v);
-        low[parent] = std::min(low[parent], low[static_cast<std::size_t>(finished)]);
-      }
-    }
-  }
-  if (count) *count = components;
-  return component;
 }
 
 }  // namespace surecover

@@ -41,8 +41,4 @@ class Reachability {
 // unreachable pairs hold a value > n.
 std::vector<int> floyd_warshall(const SegmentGraph& graph);
 
-// Strongly connected components (iterative Tarjan). Returns the component id of each node;
-// ids are numbered in order of discovery, deterministic for a given graph.
-std::vector<int> strongly_connected_components(const SegmentGraph& graph, int* count);
-
 }  // namespace surecover

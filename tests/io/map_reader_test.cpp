@@ -86,6 +86,7 @@ const std::map<std::string, std::pair<double, std::size_t>> kValidMaps = {
     {"maps/small/tiny_faces.yaml", {11.97875, 0}},
     {"maps/small/two_rooms_door.yaml", {18.24, 0}},
     {"maps/small/tight_side_door.yaml", {1.95 * 4.55 - 1.3 * 0.65, 0}},
+    {"maps/small/hall.yaml", {14.0 * 10.0 - 1.0, 1}},
     {"maps/small/doors_in_line.yaml", {1.95 * 7.15 - 2 * 1.3 * 0.65, 0}},
 };
 

@@ -1,7 +1,7 @@
 // Purpose: the routers (planner/plan/route.h) through plan_coverage: the tour chains each
 // step from the image of the previous one, is far shorter than Algorithm 1's route over
 // the same graph and covers as much within its tolerance, keeps its budgets exactly, and
-// gives the same plan on 1, 2 and 4 threads; a door between two rooms is passed; a start
+// gives the same plan on 1, 2 and 4 threads; on an open floor it keeps the slivers; a door between two rooms is passed; a start
 // among components of one node still moves.
 #include "planner/plan/planner.h"
 
@@ -101,6 +101,18 @@ TEST(TourRouter, ShorterThanAlgorithmOneAndCoversAsMuch) {
     EXPECT_EQ(tour.coverage_curve.back().step, tour.steps.size());
     EXPECT_NEAR(tour.coverage_curve.back().length, tour.plan_length, 1e-9 * tour.plan_length);
   }
+}
+
+TEST(TourRouter, OnAnOpenFloorTheSliversBetweenNearlyEqualHeadingsAreKept) {
+  // Rays up to 17 m long: edges 0.125 theta_max apart in heading land up to 4 cm apart,
+  // and with one standing for all the tour lost 0.0027 of W here against Algorithm 1.
+  const Environment env = load("maps/small/hall.yaml");
+  const PlanResult paper = plan_coverage(env, options_at(2.0, RouterKind::kPaper));
+  const PlanResult tour = plan_coverage(env, options_at(2.0, RouterKind::kTour));
+  EXPECT_EQ(paper.nodes, tour.nodes);
+  EXPECT_GE(tour.coverage_ratio, paper.coverage_ratio - PlannerOptions{}.route.coverage_tolerance);
+  EXPECT_LT(tour.plan_length * 5, paper.plan_length);
+  EXPECT_EQ(simulator_violations(env, options_at(2.0, RouterKind::kTour), tour), 0);
 }
 
 TEST(TourRouter, ALargerToleranceGivesUpAtMostThatMuchCoverage) {

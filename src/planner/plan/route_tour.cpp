@@ -32,6 +32,10 @@ constexpr double kSameSweep = 0.125;
 // source, 0.125 x 3.5 degrees apart is 7.6 cm), and simple at 3.5 degrees covered 0.0028
 // of W less than Algorithm 1 (0.0007 with this cap).
 constexpr double kSameSweepCap = std::numbers::pi / 180.0;
+// ... and whose landings are at most one spacing of the coverage grid apart: far from the
+// source the slivers between nearly equal headings are wider (20 m rays 0.125 x 1 degree
+// apart: 4.4 cm) and add up on large open floors (arena at 2 degrees covered 0.0021 of W
+// less than Algorithm 1, open at 1.5 degrees 0.0115; with this bound 0.0007 and 0.0008).
 // Edges from each node the deadheading may use (the cheapest; every relaxation too): shortest
 // paths hardly need more, and the flows get much smaller.
 constexpr std::size_t kTravelArcs = 12;
@@ -56,6 +60,12 @@ EdgeMeasures measure_edges(const SegmentGraph& g) {
     m.length[e] = (middle(edge.p, edge.q) - middle(from.p, from.q)).norm();
   }
   return m;
+}
+
+// Headings within this (radians) of an edge's sweep the same band but for slivers at most
+// `sliver` metres wide where it lands (kSameSweep); `length`: the edge's, metres.
+double sweep_width(double width, double sliver, double length) {
+  return length > 0.0 ? std::min(width, sliver / length) : width;
 }
 
 // The graph the tour walks on: every edge of the segment graph (arc e = edge e), then a
@@ -130,17 +140,19 @@ struct ComponentLists {
   }
 };
 
-// The edges worth choosing from for coverage. Two kinds cover nothing another one misses:
-//  - edges from one source to one face whose headings lie within `width` radians of each
-//    other sweep the same band but for slivers: the one landing in the shortest node stands
-//    for all;
+// The edges worth choosing from for coverage. Two kinds cover nothing another one misses
+// but slivers at most `sliver` metres wide:
+//  - edges from one source to one face whose headings lie within sweep_width(width,
+//    sliver, length) radians of each other sweep the same band: the one landing in the
+//    shortest node stands for all;
 //  - an edge whose source holds a shorter node's segment that has an edge to the same face
-//    with a heading within `width`: fewer possible starts only enlarge what is certainly
+//    with a heading that close: fewer possible starts only enlarge what is certainly
 //    covered (Theorem 1), so the shorter source's edge covers at least as much.
 // Only edges with allowed[e] are kept or stand for others, and only for edges of the same
 // component (component[source]).
 // The others stay in the graph for travelling.
-std::vector<char> coverage_candidates(const SegmentGraph& g, double width, const std::vector<char>& allowed,
+std::vector<char> coverage_candidates(const SegmentGraph& g, const EdgeMeasures& measures, double width,
+                                      double sliver, const std::vector<char>& allowed,
                                       const std::vector<int>& component) {
   std::vector<char> keep(g.edges().size(), 0);
   const auto face_of = [&](std::size_t e) { return g.nodes()[static_cast<std::size_t>(g.edges()[e].target)].face; };
@@ -168,7 +180,8 @@ std::vector<char> coverage_candidates(const SegmentGraph& g, double width, const
     for (std::size_t i = 0; i < order.size();) {
       std::size_t best = i;
       std::size_t j = i + 1;
-      for (; j < order.size() && order[j].face == order[i].face && order[j].u - order[i].u <= width; ++j)
+      const double w = sweep_width(width, sliver, measures.length[order[i].edge]);
+      for (; j < order.size() && order[j].face == order[i].face && order[j].u - order[i].u <= w; ++j)
         if (order[j].target_length < order[best].target_length) best = j;
       keep[order[best].edge] = allowed[order[best].edge];
       i = j;
@@ -211,7 +224,7 @@ std::vector<char> coverage_candidates(const SegmentGraph& g, double width, const
                                           keys[a].step - 1, [](const Key& k, long step) { return k.step < step; });
       for (auto b = first; b != keys.begin() + static_cast<std::ptrdiff_t>(j) && b->step <= keys[a].step + 1; ++b)
         if (b->edge != keys[a].edge && inside(*b, keys[a]) && b->source_component == keys[a].source_component &&
-            std::abs(wrap_angle(b->u - keys[a].u)) <= width) {
+            std::abs(wrap_angle(b->u - keys[a].u)) <= sweep_width(width, sliver, measures.length[keys[a].edge])) {
           dominated[keys[a].edge] = 1;
           break;
         }
@@ -578,13 +591,14 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
   const RouteGraph graph(g, in.map.cspace().tolerance());
   const ComponentLists lists(graph, g.nodes().size());
   const double width = kSameSweep * std::min(in.theta_max, kSameSweepCap);
+  const double sliver = in.coverage_grid;  // metres
   // Edges inside a component are the only ones a walk crosses more than once: the
   // candidates for coverage are among them.
   std::vector<char> internal(g.edges().size(), 0);
   for (std::size_t e = 0; e < g.edges().size(); ++e)
     internal[e] = graph.component[static_cast<std::size_t>(g.edges()[e].source)] ==
                   graph.component[static_cast<std::size_t>(g.edges()[e].target)];
-  const std::vector<char> representative = coverage_candidates(g, width, internal, graph.component);
+  const std::vector<char> representative = coverage_candidates(g, measures, width, sliver, internal, graph.component);
 
   // The start: the first step's landing node, or a node holding the given start (the
   // robot is in each of them: the one whose component begins the best chain, the shortest
@@ -735,7 +749,7 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
                                                         lists.arcs[static_cast<std::size_t>(c)], g.nodes().size(), measures));
   const auto interchangeable = [&](std::size_t e) {
     // Edges from e's source to e's target face, inside the same component, with a heading
-    // within `width` of e's: they cover what e covers, landing in other nodes.
+    // as close as sweep_width allows: they cover what e covers, landing in other nodes.
     const Edge& edge = g.edges()[e];
     const int face = g.nodes()[static_cast<std::size_t>(edge.target)].face;
     const int component = graph.component[static_cast<std::size_t>(edge.target)];
@@ -745,7 +759,7 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
     for (std::size_t k = 0; k < span.size(); ++k)
       if (g.nodes()[static_cast<std::size_t>(span[k].target)].face == face &&
           graph.component[static_cast<std::size_t>(span[k].target)] == component &&
-          std::abs(wrap_angle(span[k].u - edge.u)) <= width)
+          std::abs(wrap_angle(span[k].u - edge.u)) <= sweep_width(width, sliver, measures.length[e]))
         out.push_back(first + k);
     return out;
   };

@@ -4,6 +4,7 @@
 #include "planner/graph/layers.h"
 #include "planner/graph/segment_graph.h"
 #include "planner/plan/components.h"
+#include "planner/plan/lemon_graphs.h"
 #include "planner/plan/reachability.h"
 
 #include "io/map_reader.h"
@@ -13,6 +14,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 
 namespace surecover {
@@ -205,6 +207,34 @@ TEST(SegmentGraph, CandidatesByRaysOnTheMazeEqualAllPairs) {
     ASSERT_GT(all.edges().size(), 10000u);
     expect_same_edges(by_rays.edges(), all.edges(), "maze at " + std::to_string(theta / kDeg) + " degrees");
   }
+}
+
+TEST(LemonGraphs, StrongComponentsByTailPartitionAsTheGeneralOne) {
+  const Environment env = io::read_map(testing::repo_path("maps/small/two_rooms_door.yaml")).environment;
+  const ConfigurationSpace cs = room_cspace(env);
+  const RayShooter rays(cs);
+  const SegmentGraph g = SegmentGraph::build(rays, place_layers(cs, table_one_layers()), {1.5 * kDeg, 2});
+  std::vector<lemon_graphs::Arc> arcs;
+  for (const Edge& e : g.edges()) arcs.push_back({e.source, e.target, 0});
+  const int n = static_cast<int>(g.nodes().size());
+  int general_count = 0, by_tail_count = 0;
+  const std::vector<int> general = lemon_graphs::strong_components(n, arcs, &general_count);
+  const std::vector<int> by_tail = lemon_graphs::strong_components_by_tail(n, arcs, &by_tail_count);
+  ASSERT_GT(general_count, 1);
+  EXPECT_EQ(by_tail_count, general_count);
+  // The same partition (numbered perhaps otherwise), and a topological numbering.
+  std::vector<int> renumber(static_cast<std::size_t>(general_count), -1);
+  for (int v = 0; v < n; ++v) {
+    int& r = renumber[static_cast<std::size_t>(general[static_cast<std::size_t>(v)])];
+    if (r < 0) r = by_tail[static_cast<std::size_t>(v)];
+    EXPECT_EQ(r, by_tail[static_cast<std::size_t>(v)]) << "node " << v;
+  }
+  for (const lemon_graphs::Arc& a : arcs)
+    EXPECT_LE(by_tail[static_cast<std::size_t>(a.tail)], by_tail[static_cast<std::size_t>(a.head)]);
+  // Arcs out of order of tail are refused, not misread.
+  std::swap(arcs.front(), arcs.back());
+  if (arcs.front().tail != arcs.back().tail)
+    EXPECT_THROW(lemon_graphs::strong_components_by_tail(n, arcs, nullptr), std::invalid_argument);
 }
 
 TEST(Reachability, SearchAndFloydWarshallAgree) {

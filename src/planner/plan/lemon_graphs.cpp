@@ -9,6 +9,10 @@
 #include <lemon/euler.h>
 #include <lemon/network_simplex.h>
 #include <lemon/smart_graph.h>
+#include <lemon/static_graph.h>
+
+#include <stdexcept>
+#include <utility>
 
 namespace surecover::lemon_graphs {
 namespace {
@@ -36,6 +40,24 @@ std::vector<int> strong_components(int nodes, const std::vector<Arc>& arcs, int*
   if (count) *count = n;
   std::vector<int> out(static_cast<std::size_t>(nodes));
   for (int i = 0; i < nodes; ++i) out[static_cast<std::size_t>(i)] = component[b.nodes[static_cast<std::size_t>(i)]];
+  return out;
+}
+
+std::vector<int> strong_components_by_tail(int nodes, const std::vector<Arc>& arcs, int* count) {
+  std::vector<std::pair<int, int>> pairs;
+  pairs.reserve(arcs.size());
+  for (const Arc& a : arcs) {
+    if (!pairs.empty() && a.tail < pairs.back().first)
+      throw std::invalid_argument("strong_components_by_tail: arcs out of order of tail");
+    pairs.emplace_back(a.tail, a.head);
+  }
+  lemon::StaticDigraph g;
+  g.build(nodes, pairs.begin(), pairs.end());
+  lemon::StaticDigraph::NodeMap<int> component(g);
+  const int n = lemon::stronglyConnectedComponents(g, component);
+  if (count) *count = n;
+  std::vector<int> out(static_cast<std::size_t>(nodes));
+  for (int i = 0; i < nodes; ++i) out[static_cast<std::size_t>(i)] = component[g.node(i)];
   return out;
 }
 

@@ -206,8 +206,10 @@ std::vector<char> coverage_candidates(const SegmentGraph& g, const EdgeMeasures&
       keys.push_back({g.nodes()[v].face, face_of(e), static_cast<long>(std::floor(g.edges()[e].u / width)), e,
                       g.edges()[e].u, component[v], g.nodes()[v].start, node_length[v]});
     }
+  // Within a step, shortest source first: only strictly shorter sources can lie inside.
   std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
-    return std::tie(a.from_face, a.to_face, a.step, a.edge) < std::tie(b.from_face, b.to_face, b.step, b.edge);
+    return std::tie(a.from_face, a.to_face, a.step, a.source_length, a.edge) <
+           std::tie(b.from_face, b.to_face, b.step, b.source_length, b.edge);
   });
   const double tol = 1e-9;
   const auto inside = [&](const Key& small, const Key& big) {  // source of `small` strictly inside that of `big`
@@ -219,15 +221,20 @@ std::vector<char> coverage_candidates(const SegmentGraph& g, const EdgeMeasures&
   for (std::size_t i = 0; i < keys.size();) {
     std::size_t j = i;  // [i, j): one (source face, target face)
     while (j < keys.size() && keys[j].from_face == keys[i].from_face && keys[j].to_face == keys[i].to_face) ++j;
-    for (std::size_t a = i; a < j; ++a) {
-      const auto first = std::lower_bound(keys.begin() + static_cast<std::ptrdiff_t>(i), keys.begin() + static_cast<std::ptrdiff_t>(j),
-                                          keys[a].step - 1, [](const Key& k, long step) { return k.step < step; });
-      for (auto b = first; b != keys.begin() + static_cast<std::ptrdiff_t>(j) && b->step <= keys[a].step + 1; ++b)
-        if (b->edge != keys[a].edge && inside(*b, keys[a]) && b->source_component == keys[a].source_component &&
-            std::abs(wrap_angle(b->u - keys[a].u)) <= sweep_width(width, sliver, measures.length[keys[a].edge])) {
-          dominated[keys[a].edge] = 1;
-          break;
-        }
+    const auto group_begin = keys.begin() + static_cast<std::ptrdiff_t>(i);
+    const auto group_end = keys.begin() + static_cast<std::ptrdiff_t>(j);
+    for (auto a = group_begin; a != group_end; ++a) {
+      const double w = sweep_width(width, sliver, measures.length[a->edge]);
+      bool found = false;
+      for (long step = a->step - 1; step <= a->step + 1 && !found; ++step) {
+        auto b = std::lower_bound(group_begin, group_end, step, [](const Key& k, long s) { return k.step < s; });
+        for (; b != group_end && b->step == step && b->source_length < a->source_length - tol; ++b)
+          if (inside(*b, *a) && b->source_component == a->source_component && std::abs(wrap_angle(b->u - a->u)) <= w) {
+            found = true;
+            break;
+          }
+      }
+      if (found) dominated[a->edge] = 1;
     }
     i = j;
   }

@@ -32,10 +32,6 @@ constexpr double kSameSweep = 0.125;
 // source, 0.125 x 3.5 degrees apart is 7.6 cm), and simple at 3.5 degrees covered 0.0028
 // of W less than Algorithm 1 (0.0007 with this cap).
 constexpr double kSameSweepCap = std::numbers::pi / 180.0;
-// ... and whose landings are at most one spacing of the coverage grid apart: far from the
-// source the slivers between nearly equal headings are wider (20 m rays 0.125 x 1 degree
-// apart: 4.4 cm) and add up on large open floors (arena at 2 degrees covered 0.0021 of W
-// less than Algorithm 1, open at 1.5 degrees 0.0115; with this bound 0.0007 and 0.0008).
 // Edges from each node the deadheading may use (the cheapest; every relaxation too): shortest
 // paths hardly need more, and the flows get much smaller.
 constexpr std::size_t kTravelArcs = 12;
@@ -598,7 +594,11 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
   const RouteGraph graph(g, in.map.cspace().tolerance());
   const ComponentLists lists(graph, g.nodes().size());
   const double width = kSameSweep * std::min(in.theta_max, kSameSweepCap);
-  const double sliver = in.coverage_grid;  // metres
+  // Edges within `width` stand for each other only if their landings are at most one
+  // spacing of the coverage grid apart (metres, sweep_width): far from the source the slivers between nearly equal headings are wider (20 m rays 0.125 x
+  // 1 degree apart: 4.4 cm) and add up on large open floors (arena at 2 degrees covered
+  // 0.0021 of W less than Algorithm 1, open at 1.5 degrees 0.0115; with this 0.0007, 0.0008).
+  const double sliver = in.coverage_grid;
   // Edges inside a component are the only ones a walk crosses more than once: the
   // candidates for coverage are among them.
   std::vector<char> internal(g.edges().size(), 0);

@@ -2,8 +2,8 @@
 // one (docs/PLANNER.md, "Measurements"). For each map at one error bound it plans with the
 // tour router on: the paper graph; the layers plus face segments; plus corner segments;
 // plus one, then two rounds of landing segments, then landing segments on arcs too, then a
-// third round (the default), each at the default budget; then the default mechanisms at node budgets 1,
-// 1.5, 2, 3 and 5 (no minimum of extra nodes). Writes OUT_STEM.csv (one row per plan) and, from the budget rows, two charts
+// third round (the default), each at the default budget; then the default mechanisms at
+// node budgets 1, 1.5, 2, 3 and 5 (no minimum of extra nodes). Writes OUT_STEM.csv (one row per plan) and, from the budget rows, two charts
 // with our own chart code: coverage ratio against nodes (OUT_STEM_coverage.{svg,png}) and
 // planning time against nodes (OUT_STEM_time.{svg,png}).
 //

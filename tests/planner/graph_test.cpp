@@ -232,9 +232,9 @@ TEST(LemonGraphs, StrongComponentsByTailPartitionAsTheGeneralOne) {
   for (const lemon_graphs::Arc& a : arcs)
     EXPECT_LE(by_tail[static_cast<std::size_t>(a.tail)], by_tail[static_cast<std::size_t>(a.head)]);
   // Arcs out of order of tail are refused, not misread.
+  ASSERT_LT(arcs.front().tail, arcs.back().tail);
   std::swap(arcs.front(), arcs.back());
-  if (arcs.front().tail != arcs.back().tail)
-    EXPECT_THROW(lemon_graphs::strong_components_by_tail(n, arcs, nullptr), std::invalid_argument);
+  EXPECT_THROW(lemon_graphs::strong_components_by_tail(n, arcs, nullptr), std::invalid_argument);
 }
 
 TEST(Reachability, SearchAndFloydWarshallAgree) {

@@ -1,8 +1,8 @@
 // Purpose: the routers (planner/plan/route.h) through plan_coverage: the tour chains each
 // step from the image of the previous one, is far shorter than Algorithm 1's route over
 // the same graph and covers as much within its tolerance, keeps its budgets exactly, and
-// gives the same plan on 1, 2 and 4 threads; on an open floor it keeps the slivers; a door between two rooms is passed; a start
-// among components of one node still moves.
+// gives the same plan on 1, 2 and 4 threads; on an open floor it keeps the slivers; a door
+// between two rooms is passed; a start among components of one node still moves.
 #include "planner/plan/planner.h"
 
 #include "io/map_reader.h"

@@ -28,7 +28,7 @@ inline sim::ClaimedPlan claimed_plan(const Environment& env, const PlannerOption
   plan.theta_max = options.theta_max;
   plan.start = to_sim(result.start);
   for (const PlanStep& s : result.steps) {
-    sim::PlanStep step{s.u, {to_sim(s.from_p), to_sim(s.from_q)}, {to_sim(s.to_p), to_sim(s.to_q)}};
+    sim::PlanStep step{s.u, {to_sim(s.from_p), to_sim(s.from_q), {}}, {to_sim(s.to_p), to_sim(s.to_q), {}}};
     if (s.from_arc_centre) step.from.arc_centre = to_sim(*s.from_arc_centre);
     if (s.to_arc_centre) step.to.arc_centre = to_sim(*s.to_arc_centre);
     plan.steps.push_back(step);

@@ -31,16 +31,23 @@ struct Built {
   }
 };
 
+// LEMON's components of digraph `g` as a vector over our node indices (node_of(i): i's
+// LEMON node).
+template <typename G, typename NodeOf>
+std::vector<int> components_of(const G& g, int nodes, NodeOf node_of, int* count) {
+  typename G::template NodeMap<int> component(g);
+  const int n = lemon::stronglyConnectedComponents(g, component);
+  if (count) *count = n;
+  std::vector<int> out(static_cast<std::size_t>(nodes));
+  for (int i = 0; i < nodes; ++i) out[static_cast<std::size_t>(i)] = component[node_of(i)];
+  return out;
+}
+
 }  // namespace
 
 std::vector<int> strong_components(int nodes, const std::vector<Arc>& arcs, int* count) {
   const Built b(nodes, arcs);
-  Digraph::NodeMap<int> component(b.g);
-  const int n = lemon::stronglyConnectedComponents(b.g, component);
-  if (count) *count = n;
-  std::vector<int> out(static_cast<std::size_t>(nodes));
-  for (int i = 0; i < nodes; ++i) out[static_cast<std::size_t>(i)] = component[b.nodes[static_cast<std::size_t>(i)]];
-  return out;
+  return components_of(b.g, nodes, [&](int i) { return b.nodes[static_cast<std::size_t>(i)]; }, count);
 }
 
 std::vector<int> strong_components_by_tail(int nodes, const std::vector<Arc>& arcs, int* count) {
@@ -53,12 +60,7 @@ std::vector<int> strong_components_by_tail(int nodes, const std::vector<Arc>& ar
   }
   lemon::StaticDigraph g;
   g.build(nodes, pairs.begin(), pairs.end());
-  lemon::StaticDigraph::NodeMap<int> component(g);
-  const int n = lemon::stronglyConnectedComponents(g, component);
-  if (count) *count = n;
-  std::vector<int> out(static_cast<std::size_t>(nodes));
-  for (int i = 0; i < nodes; ++i) out[static_cast<std::size_t>(i)] = component[g.node(i)];
-  return out;
+  return components_of(g, nodes, [](int i) { return lemon::StaticDigraph::node(i); }, count);
 }
 
 std::optional<std::vector<long long>> min_cost_flow(int nodes, const std::vector<Arc>& arcs,

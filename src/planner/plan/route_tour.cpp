@@ -595,9 +595,10 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
   const ComponentLists lists(graph, g.nodes().size());
   const double width = kSameSweep * std::min(in.theta_max, kSameSweepCap);
   // Edges within `width` stand for each other only if their landings are at most one
-  // spacing of the coverage grid apart (metres, sweep_width): far from the source the slivers between nearly equal headings are wider (20 m rays 0.125 x
-  // 1 degree apart: 4.4 cm) and add up on large open floors (arena at 2 degrees covered
-  // 0.0021 of W less than Algorithm 1, open at 1.5 degrees 0.0115; with this 0.0007, 0.0008).
+  // spacing of the coverage grid apart (metres, sweep_width): far from the source the
+  // slivers between nearly equal headings are wider (20 m rays 0.125 x 1 degree apart:
+  // 4.4 cm) and add up on large open floors (arena at 2 degrees covered 0.0021 of W less
+  // than Algorithm 1, open at 1.5 degrees 0.0115; with this 0.0007, 0.0008).
   const double sliver = in.coverage_grid;
   // Edges inside a component are the only ones a walk crosses more than once: the
   // candidates for coverage are among them.
@@ -763,10 +764,11 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
     std::vector<std::size_t> out;
     const std::size_t first = g.first_out_edge(edge.source);
     const auto span = g.out_edges(edge.source);
+    const double w = sweep_width(width, sliver, measures.length[e]);
     for (std::size_t k = 0; k < span.size(); ++k)
       if (g.nodes()[static_cast<std::size_t>(span[k].target)].face == face &&
           graph.component[static_cast<std::size_t>(span[k].target)] == component &&
-          std::abs(wrap_angle(span[k].u - edge.u)) <= sweep_width(width, sliver, measures.length[e]))
+          std::abs(wrap_angle(span[k].u - edge.u)) <= w)
         out.push_back(first + k);
     return out;
   };

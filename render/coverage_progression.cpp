@@ -11,7 +11,9 @@
 #include "planner/geometry/environment.h"
 #include "planner/plan/planner.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <atomic>
 #include <map>
 #include <memory>
@@ -87,12 +89,17 @@ CoverageProgression::CoverageProgression(const SavedPlan& plan, int threads) : t
   for (int t = 1; t < threads_; ++t) pool.emplace_back(work);
   work();
   for (std::thread& t : pool) t.join();
+  region_bounds_.reserve(regions_.size());
+  for (const MultiPolygon& r : regions_)
+    region_bounds_.push_back(r.empty() ? std::pair<Vec2, Vec2>{} : bounds(r.front().outer));
 
   // The tiles: W's bounding box, grown by rho (every region lies in W), cut kTiles x kTiles.
   {
     const Vec2 lo = environment->min_corner() - Vec2(plan.robot_radius, plan.robot_radius);
     const Vec2 hi = environment->max_corner() + Vec2(plan.robot_radius, plan.robot_radius);
     const Vec2 size = (hi - lo) / kTiles;
+    tiles_lo_ = lo;
+    tile_size_ = size;
     for (int j = 0; j < kTiles; ++j)
       for (int i = 0; i < kTiles; ++i) {
         Tile tile;
@@ -137,6 +144,7 @@ const CoverageSnapshot& CoverageProgression::advance_to(std::size_t steps) {
   if (steps < current_.steps || steps > region_of_step_.size())
     throw std::invalid_argument("CoverageProgression::advance_to: step " + std::to_string(steps) + " is not in [" +
                                 std::to_string(current_.steps) + ", " + std::to_string(region_of_step_.size()) + "]");
+  const std::size_t current_steps_before = current_.steps;
   std::vector<const MultiPolygon*> fresh;
   for (std::size_t k = current_.steps; k < steps; ++k)
     if (first_occurrence_[k]) fresh.push_back(&regions_[region_of_step_[k]]);
@@ -150,21 +158,36 @@ const CoverageSnapshot& CoverageProgression::advance_to(std::size_t steps) {
   current_.added = union_all(copies, threads_);
 
   // Each tile's coverage grows by the pieces of the fresh regions inside it (the regions
-  // are convex: one convex clip each). Tiles are independent: on threads, deterministic.
-  std::vector<std::size_t> touched;
+  // are convex: one convex clip each), in the order of the fresh regions. Only the tiles
+  // near a region's box are tested (one tile more on each side against rounding; the exact
+  // test below decides). Tiles are independent: on threads, deterministic.
   std::vector<std::vector<MultiPolygon>> pieces(tiles_.size());
-  for (std::size_t t = 0; t < tiles_.size(); ++t) {
-    const Tile& tile = tiles_[t];
-    for (const MultiPolygon* r : fresh) {
-      if (r->empty()) continue;
-      const Ring& outer = r->front().outer;  // a Theorem-1 region: one convex polygon
-      const auto [lo, hi] = bounds(outer);
-      if (hi.x() < tile.lo.x() || lo.x() > tile.hi.x() || hi.y() < tile.lo.y() || lo.y() > tile.hi.y()) continue;
-      Ring piece = clip_convex(outer, tile.ring);
-      if (!piece.empty()) pieces[t].push_back({Polygon{std::move(piece), {}}});
-    }
-    if (!pieces[t].empty()) touched.push_back(t);
+  const auto tile_index = [&](double v, double lo, double size) {
+    return std::clamp(static_cast<long>(std::floor((v - lo) / size)), 0L, static_cast<long>(kTiles) - 1);
+  };
+  for (std::size_t k = current_steps_before; k < steps; ++k) {
+    if (!first_occurrence_[k]) continue;
+    const std::size_t region = region_of_step_[k];
+    const MultiPolygon& r = regions_[region];
+    if (r.empty()) continue;
+    const Ring& outer = r.front().outer;  // a Theorem-1 region: one convex polygon
+    const auto& [lo, hi] = region_bounds_[region];
+    const long i0 = std::max(0L, tile_index(lo.x(), tiles_lo_.x(), tile_size_.x()) - 1);
+    const long i1 = std::min(static_cast<long>(kTiles) - 1, tile_index(hi.x(), tiles_lo_.x(), tile_size_.x()) + 1);
+    const long j0 = std::max(0L, tile_index(lo.y(), tiles_lo_.y(), tile_size_.y()) - 1);
+    const long j1 = std::min(static_cast<long>(kTiles) - 1, tile_index(hi.y(), tiles_lo_.y(), tile_size_.y()) + 1);
+    for (long j = j0; j <= j1; ++j)
+      for (long i = i0; i <= i1; ++i) {
+        const auto t = static_cast<std::size_t>(j * kTiles + i);
+        const Tile& tile = tiles_[t];
+        if (hi.x() < tile.lo.x() || lo.x() > tile.hi.x() || hi.y() < tile.lo.y() || lo.y() > tile.hi.y()) continue;
+        Ring piece = clip_convex(outer, tile.ring);
+        if (!piece.empty()) pieces[t].push_back({Polygon{std::move(piece), {}}});
+      }
   }
+  std::vector<std::size_t> touched;
+  for (std::size_t t = 0; t < tiles_.size(); ++t)
+    if (!pieces[t].empty()) touched.push_back(t);
   std::atomic<std::size_t> next{0};
   const auto work = [&] {
     for (std::size_t i = next++; i < touched.size(); i = next++) {

@@ -63,6 +63,7 @@ class CoverageProgression {
 
  private:
   std::vector<MultiPolygon> regions_;  // distinct step regions, in order of first occurrence
+  std::vector<std::pair<Vec2, Vec2>> region_bounds_;  // per distinct region: (lo, hi) of its outer ring
   std::vector<std::size_t> region_of_step_;  // per step: its index into regions_
   std::vector<bool> first_occurrence_;       // per step: the first with that region
   // The coverage so far, kept per tile of a kTiles x kTiles grid over W: a union costs
@@ -76,7 +77,8 @@ class CoverageProgression {
     MultiPolygon covered;  // the coverage so far inside the tile
     double area = 0.0;
   };
-  std::vector<Tile> tiles_;
+  std::vector<Tile> tiles_;  // row by row: tile (i, j) is tiles_[j * kTiles + i]
+  Vec2 tiles_lo_{0, 0}, tile_size_{1, 1};  // metres
   std::vector<double> plan_lengths_;
   double free_area_ = 0.0;
   int threads_ = 1;

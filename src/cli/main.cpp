@@ -1,6 +1,5 @@
 // Purpose: the surecover command line: one subcommand per job.
 #include "cli/exit_codes.h"
-#include "cli/allocator_tuning.h"
 #include "cli/animate_command.h"
 #include "cli/batch_command.h"
 #include "cli/import_command.h"
@@ -16,7 +15,6 @@
 #include <string>
 
 int main(int argc, char** argv) {
-  surecover::cli::tune_allocator();
   CLI::App app{"surecover: guaranteed coverage plans for a blind, unreliable disk robot"};
   app.require_subcommand(1);
   // Parse errors as one line on stderr, like every other bad input.

@@ -202,10 +202,10 @@ std::vector<char> coverage_candidates(const SegmentGraph& g, const EdgeMeasures&
       keys.push_back({g.nodes()[v].face, face_of(e), static_cast<long>(std::floor(g.edges()[e].u / width)), e,
                       g.edges()[e].u, component[v], g.nodes()[v].start, node_length[v]});
     }
-  // Within a step, shortest source first: only strictly shorter sources can lie inside.
+  // Within a step, by where the source starts: a source inside a's starts within a's span.
   std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
-    return std::tie(a.from_face, a.to_face, a.step, a.source_length, a.edge) <
-           std::tie(b.from_face, b.to_face, b.step, b.source_length, b.edge);
+    return std::tie(a.from_face, a.to_face, a.step, a.source_start, a.edge) <
+           std::tie(b.from_face, b.to_face, b.step, b.source_start, b.edge);
   });
   const double tol = 1e-9;
   const auto inside = [&](const Key& small, const Key& big) {  // source of `small` strictly inside that of `big`
@@ -221,10 +221,14 @@ std::vector<char> coverage_candidates(const SegmentGraph& g, const EdgeMeasures&
     const auto group_end = keys.begin() + static_cast<std::ptrdiff_t>(j);
     for (auto a = group_begin; a != group_end; ++a) {
       const double w = sweep_width(width, sliver, measures.length[a->edge]);
+      const double a_end = a->source_start + a->source_length + tol;
       bool found = false;
       for (long step = a->step - 1; step <= a->step + 1 && !found; ++step) {
-        auto b = std::lower_bound(group_begin, group_end, step, [](const Key& k, long s) { return k.step < s; });
-        for (; b != group_end && b->step == step && b->source_length < a->source_length - tol; ++b)
+        auto b = std::lower_bound(group_begin, group_end, std::pair{step, a->source_start - tol},
+                                  [](const Key& k, const std::pair<long, double>& at) {
+                                    return k.step != at.first ? k.step < at.first : k.source_start < at.second;
+                                  });
+        for (; b != group_end && b->step == step && b->source_start <= a_end; ++b)
           if (inside(*b, *a) && b->source_component == a->source_component && std::abs(wrap_angle(b->u - a->u)) <= w) {
             found = true;
             break;

@@ -157,33 +157,40 @@ void CoverageGrid::for_each_row(const StepRegion& region, bool skip_covered, Row
   long b0 = 0, b1 = 0;
   const bool box_has_columns = columns(lo.x() - spacing_, hi.x() + spacing_, b0, b1);
   // Does the region's extent over rows [r, last] fall on full chunks only (by `full`)?
-  const auto extent_full = [&](long r, long last, const auto& full) {
+  // Leaves that extent's columns in [e0, e1] when it does not.
+  const auto extent_full = [&](long r, long last, long& e0, long& e1, const auto& full) {
     const auto extent = region.band_extent(origin_.y() + (static_cast<double>(r) + 0.5) * spacing_,
                                            origin_.y() + (static_cast<double>(last) + 0.5) * spacing_);
-    long e0 = 0, e1 = 0;  // one more column on each side against rounding
+    // one more column on each side against rounding
     return !extent || !columns(extent->first - spacing_, extent->second + spacing_, e0, e1) || full(e0, e1);
   };
+  // Columns that hold the region's samples in the rows of the current band: its band
+  // extent once that is known (narrower than the bounding box when the region is slanted).
+  long w0 = b0, w1 = b1;
   for (long r = r0; r <= r1; ++r) {
     // Blocks (64 rows), then bands (8 rows), whose chunks under the region's extent there
     // are all full have nothing to count: skipped without computing their rows (most of a
     // region, late in a choice of forays).
     if (skip_covered && (r % kBlockRows == 0 || r == r0)) {
       const long last = std::min(r1, (r / kBlockRows + 1) * kBlockRows - 1);
-      if (extent_full(r, last, [&](long c0, long c1) { return block_full(r / kBlockRows, c0, c1); })) {
+      long e0 = 0, e1 = 0;
+      if (extent_full(r, last, e0, e1, [&](long c0, long c1) { return block_full(r / kBlockRows, c0, c1); })) {
         r = last;
         continue;
       }
     }
     if (skip_covered && (r % kBandRows == 0 || r == r0)) {
       const long last = std::min(r1, (r / kBandRows + 1) * kBandRows - 1);
-      if (extent_full(r, last, [&](long c0, long c1) { return band_full(r / kBandRows, c0, c1); })) {
+      long e0 = 0, e1 = 0;
+      if (extent_full(r, last, e0, e1, [&](long c0, long c1) { return band_full(r / kBandRows, c0, c1); })) {
         r = last;
         continue;
       }
+      w0 = e0, w1 = e1;
     }
-    // A row whose samples under the bounding box are all covered has nothing to count:
+    // A row whose samples under those columns are all covered has nothing to count:
     // skipping it saves the analytic row interval.
-    if (skip_covered && box_has_columns && row_covered(r, b0, b1)) continue;
+    if (skip_covered && box_has_columns && row_covered(r, w0, w1)) continue;
     const double y = origin_.y() + (static_cast<double>(r) + 0.5) * spacing_;
     const auto span = region.row(y);
     if (!span) continue;

@@ -248,7 +248,7 @@ TEST(PlanWriterFormat, HeadingsAreInZeroTo360) {
   PlanResult r = tiny_result();
   for (const double u : {0.0, -1e-17, -1e-300, -0.0, std::numbers::pi / 2, -std::numbers::pi / 2,
                          2 * std::numbers::pi, 2 * std::numbers::pi - 1e-16, 7 * std::numbers::pi})
-    r.steps.push_back({u, {0.3, 0.3}, {0.3, 0.3}, {1.7, 0.3}, {1.7, 0.3}});
+    r.steps.push_back({u, {0.3, 0.3}, {0.3, 0.3}, {1.7, 0.3}, {1.7, 0.3}, {}, {}});
   const auto j = io::plan_to_json("t", tiny_environment(), PlannerOptions{}, r);
   ASSERT_EQ(j["steps"].size(), r.steps.size());
   for (std::size_t i = 0; i < r.steps.size(); ++i) {
@@ -264,10 +264,8 @@ TEST(PlanWriterFormat, HeadingsAreInZeroTo360) {
 
 TEST(PlanWriterFormat, StatesOnArcsNameTheArcsCentre) {
   PlanResult r = tiny_result();
-  r.steps.push_back({0.5, {0.3, 0.3}, {0.3, 0.3}, {1.0, 1.7}, {1.1, 1.6}});
-  r.steps.back().to_arc_centre = Vec2(1.2, 1.9);
-  r.steps.push_back({4.0, {1.0, 1.7}, {1.1, 1.6}, {1.7, 0.3}, {1.7, 0.3}});
-  r.steps.back().from_arc_centre = Vec2(1.2, 1.9);
+  r.steps.push_back({0.5, {0.3, 0.3}, {0.3, 0.3}, {1.0, 1.7}, {1.1, 1.6}, {}, Vec2(1.2, 1.9)});
+  r.steps.push_back({4.0, {1.0, 1.7}, {1.1, 1.6}, {1.7, 0.3}, {1.7, 0.3}, Vec2(1.2, 1.9), {}});
   const auto j = io::plan_to_json("t", tiny_environment(), PlannerOptions{}, r);
   EXPECT_EQ(j["steps"][0]["to_arc_centre"], json::parse("[1.2, 1.9]"));
   EXPECT_FALSE(j["steps"][0].contains("from_arc_centre"));

@@ -145,7 +145,8 @@ PlanResult plan_coverage(const Environment& environment, const PlannerOptions& o
   std::vector<bool> first_time;
   std::vector<double> headings;
   if (start.first_step) {
-    result.steps.push_back({start.first_step->u, start.state->p, start.state->q, start.first_step->p, start.first_step->q});
+    result.steps.push_back(
+        {start.first_step->u, start.state->p, start.state->q, start.first_step->p, start.first_step->q, {}, {}});
     if (graph.on_arc(start.first_step->target))
       result.steps.back().to_arc_centre = cs.arc_of(graph.nodes()[static_cast<std::size_t>(start.first_step->target)].face).centre;
     step_regions.push_back(crossed.front());
@@ -155,7 +156,7 @@ PlanResult plan_coverage(const Environment& environment, const PlannerOptions& o
   for (const std::size_t e : route.steps) {
     const Edge& edge = graph.edges()[e];
     const Node& from = graph.nodes()[static_cast<std::size_t>(edge.source)];
-    result.steps.push_back({edge.u, from.p, from.q, edge.p, edge.q});
+    result.steps.push_back({edge.u, from.p, from.q, edge.p, edge.q, {}, {}});
     if (graph.on_arc(edge.source)) result.steps.back().from_arc_centre = cs.arc_of(from.face).centre;
     if (graph.on_arc(edge.target))
       result.steps.back().to_arc_centre = cs.arc_of(graph.nodes()[static_cast<std::size_t>(edge.target)].face).centre;

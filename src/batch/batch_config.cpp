@@ -183,9 +183,10 @@ class Reader {
     return f;
   }
 
-  // `paper`, `adaptive`, or { builder: adaptive, node_budget: 3 }; fields not given keep
-  // the values passed in (the config's, for an environment's override).
-  void graph(const YAML::Node& n, const std::string& key, GraphKind& kind, double& budget) const {
+  // `paper`, `adaptive`, or { builder: adaptive, node_budget: 3, max_edges: 600000 }; fields
+  // not given keep the values passed in (the config's, for an environment's override).
+  void graph(const YAML::Node& n, const std::string& key, GraphKind& kind, double& budget,
+             std::size_t& max_edges) const {
     const auto builder = [&](const YAML::Node& b, const std::string& k) {
       try {
         kind = parse_graph_kind(string(b, k));
@@ -195,11 +196,19 @@ class Reader {
     };
     if (n.IsScalar()) return builder(n, key);
     if (!n.IsMap()) fail(n, key, "expected paper, adaptive or a mapping like { builder: adaptive, node_budget: 3 }");
-    only_keys(n, {"builder", "node_budget"}, key);
+    only_keys(n, {"builder", "node_budget", "max_edges"}, key);
     if (given(n["builder"])) builder(n["builder"], key + ".builder");
     if (const YAML::Node b = n["node_budget"]; given(b)) {
       budget = number(b, key + ".node_budget");
       if (!(budget >= 1.0 && budget <= 100.0)) fail(b, key + ".node_budget", "must be between 1 and 100 (times the layer nodes)");
+    }
+    if (const YAML::Node m = n["max_edges"]; given(m)) {
+      const double v = number(m, key + ".max_edges");
+      if (!(v >= static_cast<double>(kMinMaxEdges) && v <= static_cast<double>(kMaxMaxEdges)) || v != std::floor(v))
+        fail(m, key + ".max_edges",
+             "must be a whole number of edges between " + std::to_string(kMinMaxEdges) + " and " +
+                 std::to_string(kMaxMaxEdges));
+      max_edges = static_cast<std::size_t>(v);
     }
   }
 
@@ -323,7 +332,8 @@ BatchConfig parse_batch_config(const std::string& text, const std::filesystem::p
   if (const YAML::Node l = root["layers"]; Reader::given(l)) layers = r.layers(l, "layers");
   GraphKind graph = GraphKind::kAdaptive;
   double node_budget = AdaptiveGraphSettings{}.node_budget;
-  if (const YAML::Node g = root["graph"]; Reader::given(g)) r.graph(g, "graph", graph, node_budget);
+  std::size_t max_edges = AdaptiveGraphSettings{}.max_edges;
+  if (const YAML::Node g = root["graph"]; Reader::given(g)) r.graph(g, "graph", graph, node_budget, max_edges);
   RouteSettings route;
   if (const YAML::Node t = root["route"]; Reader::given(t)) r.route(t, "route", route);
 
@@ -356,7 +366,8 @@ BatchConfig parse_batch_config(const std::string& text, const std::filesystem::p
     spec.layers = Reader::given(e["layers"]) ? r.layers(e["layers"], where + ".layers") : layers;
     spec.graph = graph;
     spec.node_budget = node_budget;
-    if (Reader::given(e["graph"])) r.graph(e["graph"], where + ".graph", spec.graph, spec.node_budget);
+    spec.max_edges = max_edges;
+    if (Reader::given(e["graph"])) r.graph(e["graph"], where + ".graph", spec.graph, spec.node_budget, spec.max_edges);
     spec.route = route;
     if (Reader::given(e["route"])) r.route(e["route"], where + ".route", spec.route);
     spec.theta_max_deg =

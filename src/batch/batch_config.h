@@ -23,6 +23,7 @@ struct EnvironmentSpec {
   std::vector<Layer> layers;         // segment layers
   GraphKind graph = GraphKind::kAdaptive;                      // graph builder
   double node_budget = AdaptiveGraphSettings{}.node_budget;   // adaptive: nodes per layer node
+  std::size_t max_edges = AdaptiveGraphSettings{}.max_edges;   // adaptive: the node budget's edge limit
   RouteSettings route;               // router, tolerance, budgets
   std::vector<double> theta_max_deg; // error bounds, degrees, ascending, unique
   io::GridMapSettings grid;          // how a ROS or Moving AI map becomes W (checked)

@@ -90,6 +90,7 @@ PlannerOptions planner_options(const EnvironmentSpec& spec, const LoadedMap& map
   o.graph.layers = spec.layers;
   o.graph.kind = spec.graph;
   o.graph.adaptive.node_budget = spec.node_budget;
+  o.graph.adaptive.max_edges = spec.max_edges;
   o.route = spec.route;
   o.start = spec.start ? spec.start : (map.map ? map.map->start : std::nullopt);
   return o;
@@ -129,7 +130,8 @@ std::string input_hash(const EnvironmentSpec& spec, const LoadedMap& map, double
     text += io::format_double(l.max_offset);
   }
   if (o.start) line("start", io::format_double(o.start->x()) + "," + io::format_double(o.start->y()));
-  line("graph", graph_kind_name(o.graph.kind) + " " + io::format_double(o.graph.adaptive.node_budget));
+  line("graph", graph_kind_name(o.graph.kind) + " " + io::format_double(o.graph.adaptive.node_budget) + " " +
+                    std::to_string(o.graph.adaptive.max_edges));
   line("route", router_name(o.route.router) + " " + io::format_double(o.route.coverage_tolerance) + " " +
                     (o.route.max_length ? io::format_double(*o.route.max_length) : "-") + " " +
                     (o.route.coverage_target ? io::format_double(*o.route.coverage_target) : "-"));
@@ -300,7 +302,7 @@ json environment_json(const EnvironmentSpec& spec, const LoadedMap& map) {
               {"radius", spec.radius}, {"layers", layers}, {"theta_max_deg", spec.theta_max_deg}};
   if (spec.start) env["start"] = json::array({spec.start->x(), spec.start->y()});
   // The planner's stages: a change here is a change of parameters for merge and diff.
-  env["graph"] = {{"builder", graph_kind_name(spec.graph)}, {"node_budget", spec.node_budget}};
+  env["graph"] = {{"builder", graph_kind_name(spec.graph)}, {"node_budget", spec.node_budget}, {"max_edges", spec.max_edges}};
   const auto optional_number = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
   env["route"] = {{"router", router_name(spec.route.router)},
                   {"coverage_tolerance", spec.route.coverage_tolerance},

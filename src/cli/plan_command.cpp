@@ -34,6 +34,7 @@ struct PlanArgs {
   std::string graph = "adaptive";
   std::string route = "tour";
   double node_budget = AdaptiveGraphSettings{}.node_budget;
+  std::size_t max_edges = AdaptiveGraphSettings{}.max_edges;
   double coverage_tolerance = RouteSettings{}.coverage_tolerance;
   std::optional<double> max_length;
   std::optional<double> coverage_target;
@@ -100,6 +101,7 @@ int run_plan(const PlanArgs& args) {
       throw io::InputError(std::string("--route: ") + e.what());
     }
     options.graph.adaptive.node_budget = args.node_budget;
+    options.graph.adaptive.max_edges = args.max_edges;
     options.route.coverage_tolerance = args.coverage_tolerance;
     options.route.max_length = args.max_length;
     options.route.coverage_target = args.coverage_target;
@@ -148,6 +150,10 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--route", args->route, "Router: tour (default: one walk, no return trips) or paper (Algorithm 1)")
       ->capture_default_str();
   cmd->add_option("--node-budget", args->node_budget, "Adaptive graph: at most this many nodes per Table I node")
+      ->capture_default_str();
+  cmd->add_option("--max-edges", args->max_edges,
+                  "Adaptive graph: lower the node budget so that about this many edges are expected (estimated from a "
+                  "sample; more cover more and take longer)")
       ->capture_default_str();
   cmd->add_option("--coverage-tolerance", args->coverage_tolerance,
                   "Tour: coverage ratio it may give up to shorten the plan")->capture_default_str();

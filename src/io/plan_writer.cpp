@@ -113,6 +113,7 @@ json plan_header_json(const std::string& map_name, const Environment& environmen
       {"parameters", {{"layers", layers},
                       {"graph", graph_kind_name(options.graph.kind)},
                       {"node_budget", options.graph.adaptive.node_budget},
+                      {"max_edges", options.graph.adaptive.max_edges},
                       {"route", router_name(options.route.router)},
                       {"min_gain", options.min_gain},
                       {"points_per_circle", options.points_per_circle},

@@ -135,6 +135,16 @@ void store_node_budget(PlannerOptions& o, const std::string& name, py::handle va
 }
 py::object load_node_budget(const PlannerOptions& o) { return to_python(o.graph.adaptive.node_budget); }
 
+// max_edges too: a whole number (the planner checks its range).
+void store_max_edges(PlannerOptions& o, const std::string& name, py::handle value) {
+  py::detail::make_caster<long long> caster;
+  if (py::isinstance<py::bool_>(value) || !caster.load(value, false)) wrong_type(name, "an integer", value);
+  const long long n = static_cast<long long>(caster);
+  if (n < 0) throw py::value_error(name + ": must not be negative, got " + std::to_string(n));
+  o.graph.adaptive.max_edges = static_cast<std::size_t>(n);
+}
+py::object load_max_edges(const PlannerOptions& o) { return py::int_(o.graph.adaptive.max_edges); }
+
 int all_cores() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
 // threads: 0 (or less) means every core, as `surecover plan --threads`.
@@ -158,6 +168,8 @@ const std::vector<PlanKeyword>& plan_keywords() {
           "graph", "segment graph: 'adaptive' (face, corner and landing segments) or 'paper' (Table I layers only)"),
       {"node_budget", "adaptive graph: at most this many times the layer nodes, 1 .. 100", &store_node_budget,
        &load_node_budget},
+      {"max_edges", "adaptive graph: the node budget is lowered so that about this many edges are expected, 10000 .. 100000000",
+       &store_max_edges, &load_max_edges},
       nested<&PlannerOptions::graph, &GraphSettings::layers>(
           "layers", "segment layers [(length, max_offset), ...], metres (default: Table I)"),
       nested<&PlannerOptions::route, &RouteSettings::router>(

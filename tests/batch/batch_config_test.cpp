@@ -167,6 +167,28 @@ TEST(BatchConfig, EnvironmentsOverrideRadiusLayersAndThetas) {
   EXPECT_EQ(ranged.theta_max_deg, (std::vector<double>{1.0, 1.5, 2.0}));
 }
 
+TEST(BatchConfig, GraphSettingsWithOverrides) {
+  const std::string text =
+      "name: t\n"
+      "theta_max_deg: [1.0]\n"
+      "graph: { builder: adaptive, node_budget: 2, max_edges: 1200000 }\n"
+      "environments:\n"
+      "  - { name: plain, map: a.yaml }\n"
+      "  - { name: bigger, map: b.yaml, graph: { max_edges: 2400000 } }\n"
+      "  - { name: papers, map: c.yaml, graph: paper }\n";
+  const BatchConfig c = parse_batch_config(text, kFile);
+  ASSERT_EQ(c.environments.size(), 3u);
+  EXPECT_EQ(c.environments[0].graph, GraphKind::kAdaptive);
+  EXPECT_EQ(c.environments[0].node_budget, 2.0);
+  EXPECT_EQ(c.environments[0].max_edges, 1200000u);
+  EXPECT_EQ(c.environments[1].node_budget, 2.0) << "an override keeps the fields it does not name";
+  EXPECT_EQ(c.environments[1].max_edges, 2400000u);
+  EXPECT_EQ(c.environments[2].graph, GraphKind::kPaper);
+  const BatchConfig d = parse_batch_config("name: t\ntheta_max_deg: [1]\nenvironments:\n  - { name: a, map: a.yaml }\n", kFile);
+  EXPECT_EQ(d.environments[0].max_edges, AdaptiveGraphSettings{}.max_edges);
+  EXPECT_EQ(d.environments[0].node_budget, AdaptiveGraphSettings{}.node_budget);
+}
+
 TEST(BatchConfig, PathsAreRelativeToTheConfigFolder) {
   const std::string text =
       "name: t\ntheta_max_deg: [1]\nenvironments:\n"
@@ -350,6 +372,19 @@ TEST(BatchConfigErrors, OutOfRangeValues) {
   expect_error("name: t\ntheta_max_deg: { from: 1, to: 90, step: 1 }\n" + kEnv, 2, 31, "theta_max_deg.to", {"(0, 90)"});
   expect_error("name: t\ntheta_max_deg: { from: 1, to: 80, step: 0.001 }\n" + kEnv, 2, 41, "theta_max_deg.step",
                {"10000"});
+}
+
+TEST(BatchConfigErrors, GraphSettings) {
+  expect_error("name: t\ntheta_max_deg: [1]\ngraph: { node_budget: 0.5 }\n" + kEnv, 3, 23, "graph.node_budget",
+               {"between 1 and 100"});
+  expect_error("name: t\ntheta_max_deg: [1]\ngraph: { max_edges: 5 }\n" + kEnv, 3, 21, "graph.max_edges",
+               {"10000", "100000000"});
+  expect_error("name: t\ntheta_max_deg: [1]\ngraph: { max_edges: 700000.5 }\n" + kEnv, 3, 21, "graph.max_edges",
+               {"whole number"});
+  expect_error("name: t\ntheta_max_deg: [1]\ngraph: { max_edges: many }\n" + kEnv, 3, 21, "graph.max_edges");
+  expect_error("name: t\ntheta_max_deg: [1]\nenvironments:\n  - { name: a, map: a.yaml, graph: { max_edges: 1e9 } }\n",
+               4, 49, "environments[0].graph.max_edges", {"between"});
+  expect_error("name: t\ntheta_max_deg: [1]\ngraph: { edges: 5 }\n" + kEnv, 3, 10, "graph.edges", {"max_edges"});
 }
 
 TEST(BatchConfigErrors, Duplicates) {

@@ -241,6 +241,27 @@ TEST(GraphBuilder, TheGraphDoesNotDependOnTheThreadCount) {
   }
 }
 
+TEST(GraphBuilder, TheEdgeLimitLowersTheNodeBudget) {
+  // On the L-shaped room at 2 degrees the node budget (3 x the layer nodes) binds under the
+  // default edge limit; at the smallest limit the budget is cut towards the nodes placed
+  // before the landing rounds, and a larger limit than the default changes nothing there.
+  const Environment env = load("maps/small/l_shape.yaml");
+  const ConditionedMap map(env, 0.3);
+  GraphSettings a = settings(GraphKind::kAdaptive);
+  a.adaptive.min_extra_nodes = 0;
+  const auto nodes_with = [&](std::size_t max_edges, GraphReport* report) {
+    a.adaptive.max_edges = max_edges;
+    return build_graph(map.rays(), a, 2 * kDeg, 2, report).nodes().size();
+  };
+  GraphReport least_report, default_report, larger_report;
+  const std::size_t least = nodes_with(kMinMaxEdges, &least_report);
+  const std::size_t standard = nodes_with(AdaptiveGraphSettings{}.max_edges, &default_report);
+  const std::size_t larger = nodes_with(4 * AdaptiveGraphSettings{}.max_edges, &larger_report);
+  EXPECT_LT(least, standard);
+  EXPECT_LT(least_report.landing_nodes, default_report.landing_nodes);
+  EXPECT_EQ(larger, standard) << "the node budget binds, not the edge limit";
+}
+
 TEST(GraphBuilder, BadSettingsAreRefused) {
   GraphSettings s;
   s.adaptive.node_budget = 0.5;
@@ -253,6 +274,13 @@ TEST(GraphBuilder, BadSettingsAreRefused) {
   s = GraphSettings{};
   s.adaptive.arc_share = -1;
   EXPECT_THROW(validate_graph_settings(s), std::invalid_argument);
+  s = GraphSettings{};
+  s.adaptive.max_edges = kMinMaxEdges - 1;
+  EXPECT_THROW(validate_graph_settings(s), std::invalid_argument);
+  s.adaptive.max_edges = kMaxMaxEdges + 1;
+  EXPECT_THROW(validate_graph_settings(s), std::invalid_argument);
+  s.adaptive.max_edges = kMinMaxEdges;
+  EXPECT_NO_THROW(validate_graph_settings(s));
   s = GraphSettings{};
   s.adaptive.later_round_extra = std::nan("");
   EXPECT_THROW(validate_graph_settings(s), std::invalid_argument);

@@ -43,6 +43,7 @@ def square_plan():
     ("maps/simple.yaml", "3", [], {}),  # the map's own start
     ("maps/small/l_shape.yaml", "2", ["--graph", "paper", "--route", "paper"], {"graph": "paper", "route": "paper"}),
     ("maps/small/square.yaml", "1.5", ["--node-budget", "2", "--max-length", "150"], {"node_budget": 2, "max_length": 150}),
+    ("maps/small/l_shape.yaml", "2", ["--max-edges", "10000"], {"max_edges": 10000}),
     ("maps/real/ros/navtut_lse_arena/lse_arena.yaml", "2", ["--simplify", "0.05"], {}),
 ])
 def test_same_plan_as_the_command(tmp_path, map_path, theta, command_args, keywords):
@@ -106,7 +107,7 @@ def test_keywords_are_one_table(square_plan):
     defaults = surecover.plan_defaults()
     assert set(defaults) == set(square_plan.options)
     assert {"radius", "start", "reference", "min_gain", "coverage_grid", "layers", "points_per_circle",
-            "envelope_points_per_circle", "start_candidates", "threads", "graph", "node_budget", "route",
+            "envelope_points_per_circle", "start_candidates", "threads", "graph", "node_budget", "max_edges", "route",
             "coverage_tolerance", "max_length", "coverage_target"} == set(defaults)
     assert defaults["graph"] == "adaptive" and defaults["route"] == "tour" and defaults["max_length"] is None
     assert defaults["radius"] == 0.3 and defaults["start"] is None and defaults["reference"] is False
@@ -180,6 +181,8 @@ def test_wrong_keywords_and_types_raise_type_error():
         surecover.plan(env, 1, start=(1, 2, 3))
     with pytest.raises(TypeError, match=r"^layers: expected an \(n, 2\) array"):
         surecover.plan(env, 1, layers=[1, 2])
+    with pytest.raises(TypeError, match=r"^max_edges: expected an integer, got float$"):
+        surecover.plan(env, 1, max_edges=600000.0)
 
 
 def test_bad_settings_have_the_commands_messages(tmp_path):
@@ -195,6 +198,7 @@ def test_bad_settings_have_the_commands_messages(tmp_path):
         ({"radius": 3}, 1, ["--theta-max", "1", "--radius", "3"], square),  # narrower than the robot
         ({"start": (2.0, 2.0)}, 1, ["--theta-max", "1", "--start", "2,2"], square),  # off the boundary of C
         ({"points_per_circle": 4}, 1, ["--theta-max", "1", "--points-per-circle", "4"], square),  # the planner's
+        ({"max_edges": 5}, 1, ["--theta-max", "1", "--max-edges", "5"], square),  # the planner's range
         ({}, 1, ["--theta-max", "1"], narrow),
     ]:
         expected = command_error("plan", path, *args, "--out", out)

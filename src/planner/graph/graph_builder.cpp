@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace surecover {
 
@@ -25,6 +26,9 @@ void validate_graph_settings(const GraphSettings& s) {
   const AdaptiveGraphSettings& a = s.adaptive;
   if (!(a.node_budget >= 1.0 && a.node_budget <= 100.0))
     throw std::invalid_argument("node budget must be between 1 and 100 (times the layer nodes)");
+  if (a.max_edges < kMinMaxEdges || a.max_edges > kMaxMaxEdges)
+    throw std::invalid_argument("max edges must be between " + std::to_string(kMinMaxEdges) + " and " +
+                                std::to_string(kMaxMaxEdges));
   if (a.landing_rounds < 0 || a.landing_rounds > 8)
     throw std::invalid_argument("landing rounds must be between 0 and 8");
   if (!(a.min_segment > 0.0) || !std::isfinite(a.min_segment))

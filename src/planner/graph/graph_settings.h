@@ -16,6 +16,10 @@ enum class GraphKind { kPaper, kAdaptive };
 std::string graph_kind_name(GraphKind kind);
 GraphKind parse_graph_kind(const std::string& name);
 
+// The range of AdaptiveGraphSettings::max_edges.
+inline constexpr std::size_t kMinMaxEdges = 10000;
+inline constexpr std::size_t kMaxMaxEdges = 100000000;
+
 struct AdaptiveGraphSettings {
   // At most this many nodes per layer node (the paper graph's size), and never fewer than
   // `min_extra_nodes` more than it: the limit that keeps time and memory bounded.
@@ -23,6 +27,8 @@ struct AdaptiveGraphSettings {
   std::size_t min_extra_nodes = 2000;
   // And no more nodes than make about this many edges: a graph's edges grow with the square
   // of its nodes on the same faces, estimated from a sample of the first nodes' edges.
+  // In [kMinMaxEdges, kMaxMaxEdges]. Not a bound on the final graph: the landing nodes it
+  // admits may have more edges each than the sample's.
   std::size_t max_edges = 600000;
   int landing_rounds = 3;        // rounds of landing segments (0: none)
   double min_segment = 0.02;     // metres: the shortest segment placed

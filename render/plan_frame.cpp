@@ -11,7 +11,9 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
+#include <vector>
 
 namespace surecover::render {
 namespace {
@@ -41,6 +43,22 @@ std::string percent(double ratio) {
 }
 
 Point lerp(Point a, Point b, double t) { return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t}; }
+
+// Points along the shorter arc from a to b about `centre` (map coordinates, a and b at the
+// same distance from it), one every 3 degrees of turn, both ends included.
+std::vector<Vec2> arc_points(const Vec2& centre, const Vec2& a, const Vec2& b) {
+  const double radius = (a - centre).norm();
+  const double a0 = std::atan2(a.y() - centre.y(), a.x() - centre.x());
+  const double turn = std::remainder(std::atan2(b.y() - centre.y(), b.x() - centre.x()) - a0, 2 * std::numbers::pi);
+  const int pieces = std::max(1, static_cast<int>(std::ceil(std::abs(turn) / (3.0 * std::numbers::pi / 180.0))));
+  std::vector<Vec2> points{a};
+  for (int k = 1; k < pieces; ++k) {
+    const double angle = a0 + turn * k / pieces;
+    points.push_back(centre + radius * Vec2(std::cos(angle), std::sin(angle)));
+  }
+  points.push_back(b);
+  return points;
+}
 
 }  // namespace
 
@@ -163,13 +181,20 @@ void PlanFrameFigure::draw_step(Canvas& canvas) const {
   const Point side{-std::sin(u) * head * 0.45, -std::cos(u) * head * 0.45};
   canvas.fill_polygon({{tip, {back.x + side.x, back.y + side.y}, {back.x - side.x, back.y - side.y}}}, kHeading);
 
-  // Possible states: before (black), after (vermillion); a single point as a dot.
-  const auto states = [&](Point a, Point b, const Colour& colour) {
-    if (std::hypot(b.x - a.x, b.y - a.y) < 0.2 * em) canvas.draw_marker(lerp(a, b, 0.5), MarkerShape::kCircle, 0.45 * em, colour, colour, 0.0);
-    else canvas.stroke_polyline({a, b}, 0.3 * em, colour, false);
+  // Possible states: before (black), after (vermillion); a single point as a dot; on a
+  // sub-arc (about `centre`, map coordinates) the shorter arc from a to b.
+  const auto states = [&](const Vec2& a_map, const Vec2& b_map, const std::optional<Vec2>& centre, const Colour& colour) {
+    const Point a = t(a_map), b = t(b_map);
+    if (std::hypot(b.x - a.x, b.y - a.y) < 0.2 * em) {
+      canvas.draw_marker(lerp(a, b, 0.5), MarkerShape::kCircle, 0.45 * em, colour, colour, 0.0);
+    } else if (centre) {
+      canvas.stroke_polyline(t.path(arc_points(*centre, a_map, b_map)), 0.3 * em, colour, false);
+    } else {
+      canvas.stroke_polyline({a, b}, 0.3 * em, colour, false);
+    }
   };
-  states(p, q, kStatesBefore);
-  states(p2, q2, kStatesAfter);
+  states(s.from_p, s.from_q, s.from_arc_centre, kStatesBefore);
+  states(s.to_p, s.to_q, s.to_arc_centre, kStatesAfter);
 }
 
 }  // namespace surecover::render

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 namespace surecover::reports {
@@ -87,17 +88,27 @@ ViewerData viewer_data(const render::SavedPlan& plan, render::CoverageProgressio
   // sagitta, SavedStep::region_radius), in hundredths of a unit rounded up; 0 for most.
   json move_shrink = json::array();
   bool any_arc = false;
-  const auto segment_of = [&](const Vec2& a, const Vec2& b) {
+  // Segments that are sub-arcs (the robot touching a convex corner): index, then the arc's
+  // centre in units, three integers each; drawn as the shorter arc from p to q about it.
+  json segment_arcs = json::array();
+  const auto segment_of = [&](const Vec2& a, const Vec2& b, const std::optional<Vec2>& arc_centre) {
     const Segment s{q.x(a.x()), q.y(a.y()), q.x(b.x()), q.y(b.y())};
     const auto [it, inserted] = segment_index.emplace(s, segment_index.size());
-    if (inserted)
+    if (inserted) {
       for (const long v : s) segments.push_back(v);
+      if (arc_centre) {
+        segment_arcs.push_back(it->second);
+        segment_arcs.push_back(q.x(arc_centre->x()));
+        segment_arcs.push_back(q.y(arc_centre->y()));
+      }
+    }
     return it->second;
   };
   std::size_t last_new = 0;
   for (std::size_t k = 0; k < plan.steps.size(); ++k) {
     const render::SavedStep& s = plan.steps[k];
-    const std::size_t from = segment_of(s.from_p, s.from_q), to = segment_of(s.to_p, s.to_q);
+    const std::size_t from = segment_of(s.from_p, s.from_q, s.from_arc_centre);
+    const std::size_t to = segment_of(s.to_p, s.to_q, s.to_arc_centre);
     const std::size_t u = static_cast<std::size_t>(std::lround(s.u_deg * 100.0));
     const auto [it, inserted] = move_index.emplace(std::array<std::size_t, 3>{from, to, u}, move_index.size());
     if (inserted) {
@@ -116,7 +127,10 @@ ViewerData viewer_data(const render::SavedPlan& plan, render::CoverageProgressio
   }
   data["segments"] = std::move(segments);
   data["moves"] = std::move(moves);
-  if (any_arc) data["move_shrink"] = std::move(move_shrink);
+  if (any_arc) {
+    data["move_shrink"] = std::move(move_shrink);
+    data["segment_arcs"] = std::move(segment_arcs);
+  }
   data["step_moves"] = std::move(step_moves);
   data["new_steps"] = std::move(new_steps);
   // Plan length after each step in centimetres, as differences of the rounded totals (no

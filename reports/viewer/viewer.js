@@ -30,6 +30,9 @@
   }
   var walls = data.walls.map(ring);
   var segments = data.segments, moves = data.moves, stepMoves = data.step_moves;
+  var arcCentre = {};  // segment index -> the centre of the arc it is a sub-arc of
+  var arcs = data.segment_arcs || [];
+  for (var a = 0; a < arcs.length; a += 3) arcCentre[arcs[a]] = [arcs[a + 1], arcs[a + 2]];
   var lengthM = new Float64Array(n + 1);  // plan length after k steps, metres
   for (var k = 0, cm = 0; k < n; ++k) { cm += data.length_cm[k]; lengthM[k + 1] = cm / 100; }
   var isNew = new Uint8Array(n);  // the step's region is new (the first with its segments)
@@ -149,6 +152,7 @@
       p: [segments[f], segments[f + 1]], q: [segments[f + 2], segments[f + 3]],
       p2: [segments[t], segments[t + 1]], q2: [segments[t + 2], segments[t + 3]],
       u: moves[3 * m + 2] / 100,
+      c: arcCentre[moves[3 * m]], c2: arcCentre[moves[3 * m + 1]],
       r: data.region_radius - (data.move_shrink ? data.move_shrink[m] / 100 : 0)
     };
   }
@@ -175,9 +179,17 @@
     c.beginPath(); c.moveTo(a[0], a[1]); c.lineTo(b[0], b[1]);
     c.lineWidth = px(width); c.strokeStyle = stroke; c.lineCap = 'round'; c.stroke();
   }
-  function states(c, a, b, stroke) {
+  // Possible states: a segment, or with `centre` the shorter arc from a to b about it.
+  function states(c, a, b, stroke, centre) {
     if (Math.hypot(b[0] - a[0], b[1] - a[1]) * scale < 3) {
       c.beginPath(); c.arc((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, px(4), 0, 2 * Math.PI); c.fillStyle = stroke; c.fill();
+    } else if (centre) {
+      var a0 = Math.atan2(a[1] - centre[1], a[0] - centre[0]), a1 = Math.atan2(b[1] - centre[1], b[0] - centre[0]);
+      var turn = a1 - a0;
+      while (turn > Math.PI) turn -= 2 * Math.PI;
+      while (turn <= -Math.PI) turn += 2 * Math.PI;
+      c.beginPath(); c.arc(centre[0], centre[1], Math.hypot(a[0] - centre[0], a[1] - centre[1]), a0, a0 + turn, turn < 0);
+      c.lineWidth = px(5); c.strokeStyle = stroke; c.lineCap = 'round'; c.stroke();
     } else {
       line(c, a, b, 5, stroke);
     }
@@ -204,8 +216,8 @@
     var side = [-Math.sin(u) * head * 0.45, Math.cos(u) * head * 0.45];
     c.beginPath(); c.moveTo(tip[0], tip[1]); c.lineTo(back[0] + side[0], back[1] + side[1]);
     c.lineTo(back[0] - side[0], back[1] - side[1]); c.closePath(); c.fillStyle = C.heading; c.fill();
-    states(c, s.p, s.q, C.before);
-    states(c, s.p2, s.q2, C.after);
+    states(c, s.p, s.q, C.before, s.c);
+    states(c, s.p2, s.q2, C.after, s.c2);
   }
 
   // Blocks whose end is at most k steps.

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace surecover::render {
@@ -88,6 +89,36 @@ TEST(PlanFrame, TheCurrentStepShowsItsSweepAndStates) {
   EXPECT_GT(testing::count_nearest(image, b.x0, b.y0, b.x1, b.y1, palette, 0), 500u) << "sweep";
   EXPECT_GT(testing::count_nearest(image, b.x0, b.y0, b.x1, b.y1, palette, 1), 100u) << "states after";
   EXPECT_GT(testing::count_nearest(image, b.x0, b.y0, b.x1, b.y1, palette, 2), 500u) << "the step's region";
+}
+
+TEST(PlanFrame, StatesOnASubArcAreDrawnOnTheArcNotItsChord) {
+  const SavedPlan plan = read_saved_plan(testing::smoke_results() / "runs/two_rooms/theta_1.0");
+  const PlanFrameLayout layout(plan, 1280);
+  // A step landing on a quarter of a circle of radius 1 m about the middle of the map.
+  Vec2 lo = plan.environment.outer.front(), hi = lo;
+  for (const Vec2& v : plan.environment.outer) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  const Vec2 centre = 0.5 * (lo + hi);
+  SavedStep step = plan.steps[0];
+  step.from_p = step.from_q = centre + Vec2(-1.5, -1.5);
+  step.from_arc_centre.reset();
+  step.to_p = centre + Vec2(1.0, 0.0);
+  step.to_q = centre + Vec2(0.0, 1.0);
+  step.to_arc_centre = centre;
+  step.u_deg = 45.0;
+  PlanFrameState state;
+  state.steps_done = 1;
+  state.step = &step;
+  const testing::Image image = draw(layout, plan, state);
+  const std::vector<Colour> palette = {kStatesAfter, kSweep, kUncovered, kBackground, kWall, kStatesBefore, kHeading};
+  const auto after_near = [&](const Vec2& x) {  // pixels of the states after within 2 px of x
+    const Point p = layout.transform()(x);
+    return testing::count_nearest(image, p.x - 2, p.y - 2, p.x + 2, p.y + 2, palette, 0);
+  };
+  const Vec2 on_arc = centre + Vec2(std::sqrt(0.5), std::sqrt(0.5));
+  const Vec2 on_chord = centre + Vec2(0.5, 0.5);
+  EXPECT_GT(after_near(on_arc), 8u) << "the arc's middle is drawn";
+  EXPECT_EQ(after_near(on_chord), 0u) << "the chord's middle is not";
+  EXPECT_GT(after_near(centre + Vec2(std::cos(0.3), std::sin(0.3))), 8u);
 }
 
 TEST(PlanFrame, NumbersAreGrouped) {

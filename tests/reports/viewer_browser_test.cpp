@@ -152,5 +152,23 @@ TEST(ViewerBrowser, PlayTogglesAndKeysStep) {
   EXPECT_EQ(attribute(dom, "//*[@id='step-text']", "#").rfind("12 of ", 0), 0u) << "two steps on from step 10";
 }
 
+TEST(ViewerBrowser, StepsOnSubArcsAreDrawnWithoutConsoleMessages) {
+  // Every step that starts or lands on a sub-arc (drawn as an arc about its centre), shown
+  // in turn by the slider.
+  const render::SavedPlan plan = render::read_saved_plan(run());
+  std::string script = "var s = document.getElementById('step-slider');";
+  std::size_t shown = 0;
+  for (std::size_t k = 0; k < plan.steps.size() && shown < 40; ++k)
+    if (plan.steps[k].from_arc_centre || plan.steps[k].to_arc_centre) {
+      script += "s.value = '" + std::to_string(k + 1) + "'; s.dispatchEvent(new Event('input'));";
+      ++shown;
+    }
+  ASSERT_GT(shown, 0u) << "this run has steps on sub-arcs";
+  const TempDir scratch;
+  std::string log;
+  dom_after(scratch, script, "", &log);
+  EXPECT_TRUE(console_messages(log).empty()) << log;
+}
+
 }  // namespace
 }  // namespace surecover::testing

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <map>
 
 namespace surecover::reports {
 namespace {
@@ -60,6 +61,27 @@ TEST(ViewerData, StepsDecodeBackToThePlan) {
     EXPECT_LT(shrink, exact + 0.01 + 1e-9) << k;
   }
   if (j.contains("move_shrink")) EXPECT_EQ(3 * j["move_shrink"].size(), moves.size());
+  // States on a sub-arc name the arc's centre, so that the viewer draws the arc, not its chord.
+  std::map<std::size_t, Vec2> centres;
+  ASSERT_TRUE(j.contains("segment_arcs")) << "this run has steps from and to sub-arcs";
+  const json& arcs = j["segment_arcs"];
+  ASSERT_EQ(arcs.size() % 3, 0u);
+  for (std::size_t i = 0; i < arcs.size(); i += 3)
+    centres[arcs[i].get<std::size_t>()] = Vec2(x0 + arcs[i + 1].get<long>() * unit, y0 + arcs[i + 2].get<long>() * unit);
+  std::size_t on_arcs = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t m = j["step_moves"][k].get<std::size_t>();
+    const render::SavedStep& s = plan.steps[k];
+    for (const auto& [segment, centre] : {std::pair{moves[3 * m].get<std::size_t>(), s.from_arc_centre},
+                                          std::pair{moves[3 * m + 1].get<std::size_t>(), s.to_arc_centre}}) {
+      const auto found = centres.find(segment);
+      ASSERT_EQ(found != centres.end(), centre.has_value()) << k;
+      if (!centre) continue;
+      ++on_arcs;
+      EXPECT_LE((found->second - *centre).norm(), unit) << k;
+    }
+  }
+  EXPECT_GT(on_arcs, 0u);
   long total_cm = 0;
   for (const json& d : j["length_cm"]) total_cm += d.get<long>();
   EXPECT_EQ(total_cm, std::lround(plan.plan_length * 100)) << "no drift from rounding";

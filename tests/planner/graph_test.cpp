@@ -39,7 +39,9 @@ TEST(Layers, PlacementFollowsTheOffsetFormula) {
   for (const Node& n : nodes) {
     const Face& f = cs.faces()[static_cast<std::size_t>(n.face)];
     EXPECT_NEAR((n.q - n.p).norm(), 3.0, 1e-9);
-    if (f.length() > 5) EXPECT_NEAR(std::remainder(n.start, 1.75), 0.0, 1e-9);
+    if (f.length() > 5) {
+      EXPECT_NEAR(std::remainder(n.start, 1.75), 0.0, 1e-9);
+    }
     EXPECT_NEAR(cross(f.unit(), n.p - f.a), 0.0, 1e-9);  // on the face
   }
   // The last segment of a face ends at the face's end.
@@ -229,8 +231,14 @@ TEST(LemonGraphs, StrongComponentsByTailPartitionAsTheGeneralOne) {
     if (r < 0) r = by_tail[static_cast<std::size_t>(v)];
     EXPECT_EQ(r, by_tail[static_cast<std::size_t>(v)]) << "node " << v;
   }
-  for (const lemon_graphs::Arc& a : arcs)
+  for (const lemon_graphs::Arc& a : arcs) {
     EXPECT_LE(by_tail[static_cast<std::size_t>(a.tail)], by_tail[static_cast<std::size_t>(a.head)]);
+    EXPECT_LE(general[static_cast<std::size_t>(a.tail)], general[static_cast<std::size_t>(a.head)]);
+  }
+  // The general one's numbering depends on the arcs' order only: the same arcs in the same
+  // order give the same numbers (the tour's plans rely on it).
+  int again_count = 0;
+  EXPECT_EQ(lemon_graphs::strong_components(n, arcs, &again_count), general);
   // Arcs out of order of tail are refused, not misread.
   ASSERT_LT(arcs.front().tail, arcs.back().tail);
   std::swap(arcs.front(), arcs.back());
@@ -264,7 +272,9 @@ TEST(Reachability, SearchAndFloydWarshallAgree) {
         }
         EXPECT_EQ(at, v);
       }
-      if (bfs.to_start(v)) ASSERT_EQ(bfs.path_to_start(v), fw.path_to_start(v));
+      if (bfs.to_start(v)) {
+        ASSERT_EQ(bfs.path_to_start(v), fw.path_to_start(v));
+      }
     }
   }
 }

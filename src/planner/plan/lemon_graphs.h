@@ -19,7 +19,8 @@ struct Arc {
 
 // Strongly connected components: the component of each node, numbered in topological
 // order (no arc goes from a higher numbered component to a lower one); `count` receives
-// how many there are.
+// how many there are. The numbering depends only on the arcs and their order (LEMON's on a
+// SmartDigraph built from them in that order).
 std::vector<int> strong_components(int nodes, const std::vector<Arc>& arcs, int* count);
 
 // The same for arcs in non-decreasing order of tail (a CSR graph's), on LEMON's static

@@ -14,7 +14,6 @@
 
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 #include <string>
 
 namespace surecover {
@@ -211,7 +210,7 @@ TEST(SegmentGraph, CandidatesByRaysOnTheMazeEqualAllPairs) {
   }
 }
 
-TEST(LemonGraphs, StrongComponentsByTailPartitionAsTheGeneralOne) {
+TEST(LemonGraphs, StrongComponentsAreMutualReachabilityInTopologicalOrder) {
   const Environment env = io::read_map(testing::repo_path("maps/small/two_rooms_door.yaml")).environment;
   const ConfigurationSpace cs = room_cspace(env);
   const RayShooter rays(cs);
@@ -219,30 +218,27 @@ TEST(LemonGraphs, StrongComponentsByTailPartitionAsTheGeneralOne) {
   std::vector<lemon_graphs::Arc> arcs;
   for (const Edge& e : g.edges()) arcs.push_back({e.source, e.target, 0});
   const int n = static_cast<int>(g.nodes().size());
-  int general_count = 0, by_tail_count = 0;
-  const std::vector<int> general = lemon_graphs::strong_components(n, arcs, &general_count);
-  const std::vector<int> by_tail = lemon_graphs::strong_components_by_tail(n, arcs, &by_tail_count);
-  ASSERT_GT(general_count, 1);
-  EXPECT_EQ(by_tail_count, general_count);
-  // The same partition (numbered perhaps otherwise), and a topological numbering.
-  std::vector<int> renumber(static_cast<std::size_t>(general_count), -1);
-  for (int v = 0; v < n; ++v) {
-    int& r = renumber[static_cast<std::size_t>(general[static_cast<std::size_t>(v)])];
-    if (r < 0) r = by_tail[static_cast<std::size_t>(v)];
-    EXPECT_EQ(r, by_tail[static_cast<std::size_t>(v)]) << "node " << v;
-  }
-  for (const lemon_graphs::Arc& a : arcs) {
-    EXPECT_LE(by_tail[static_cast<std::size_t>(a.tail)], by_tail[static_cast<std::size_t>(a.head)]);
-    EXPECT_LE(general[static_cast<std::size_t>(a.tail)], general[static_cast<std::size_t>(a.head)]);
-  }
-  // The general one's numbering depends on the arcs' order only: the same arcs in the same
-  // order give the same numbers (the tour's plans rely on it).
-  int again_count = 0;
-  EXPECT_EQ(lemon_graphs::strong_components(n, arcs, &again_count), general);
-  // Arcs out of order of tail are refused, not misread.
-  ASSERT_LT(arcs.front().tail, arcs.back().tail);
-  std::swap(arcs.front(), arcs.back());
-  EXPECT_THROW(lemon_graphs::strong_components_by_tail(n, arcs, nullptr), std::invalid_argument);
+  int count = 0;
+  const std::vector<int> component = lemon_graphs::strong_components(n, arcs, &count);
+  ASSERT_GT(count, 1);
+  // Two nodes share a component exactly when each reaches the other (Floyd-Warshall, an
+  // independent computation).
+  const std::vector<int> hops = floyd_warshall(g);
+  const auto reaches = [&](int u, int v) { return hops[static_cast<std::size_t>(u) * static_cast<std::size_t>(n) + static_cast<std::size_t>(v)] <= n; };
+  for (int u = 0; u < n; ++u)
+    for (int v = 0; v < n; ++v)
+      ASSERT_EQ(component[static_cast<std::size_t>(u)] == component[static_cast<std::size_t>(v)], reaches(u, v) && reaches(v, u))
+          << u << " " << v;
+  for (const lemon_graphs::Arc& a : arcs)
+    EXPECT_LE(component[static_cast<std::size_t>(a.tail)], component[static_cast<std::size_t>(a.head)]) << "topological";
+  // The arcs in another order (not sorted by tail): the same partition.
+  std::vector<lemon_graphs::Arc> reversed(arcs.rbegin(), arcs.rend());
+  int reversed_count = 0;
+  const std::vector<int> other = lemon_graphs::strong_components(n, reversed, &reversed_count);
+  EXPECT_EQ(reversed_count, count);
+  for (const lemon_graphs::Arc& a : arcs)
+    EXPECT_EQ(other[static_cast<std::size_t>(a.tail)] == other[static_cast<std::size_t>(a.head)],
+              component[static_cast<std::size_t>(a.tail)] == component[static_cast<std::size_t>(a.head)]);
 }
 
 TEST(Reachability, SearchAndFloydWarshallAgree) {

@@ -9,7 +9,7 @@ GraphComponents::GraphComponents(const SegmentGraph& graph) {
   std::vector<lemon_graphs::Arc> arcs;
   arcs.reserve(graph.edges().size());
   for (const Edge& e : graph.edges()) arcs.push_back({e.source, e.target, 0});
-  of_ = lemon_graphs::strong_components_by_tail(static_cast<int>(graph.nodes().size()), arcs, &count_);
+  of_ = lemon_graphs::strong_components(static_cast<int>(graph.nodes().size()), arcs, &count_);
   size_.assign(static_cast<std::size_t>(count_), 0);
   first_.assign(static_cast<std::size_t>(count_), -1);
   for (std::size_t v = 0; v < of_.size(); ++v) {

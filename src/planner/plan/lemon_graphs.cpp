@@ -11,7 +11,6 @@
 #include <lemon/smart_graph.h>
 #include <lemon/static_graph.h>
 
-#include <stdexcept>
 #include <utility>
 
 namespace surecover::lemon_graphs {
@@ -57,19 +56,6 @@ std::vector<int> strong_components(int nodes, const std::vector<Arc>& arcs, int*
   end.erase(end.begin());
   std::vector<std::pair<int, int>> pairs(arcs.size());
   for (const Arc& a : arcs) pairs[--end[static_cast<std::size_t>(a.tail)]] = {a.tail, a.head};
-  lemon::StaticDigraph g;
-  g.build(nodes, pairs.begin(), pairs.end());
-  return components_of(g, nodes, [](int i) { return lemon::StaticDigraph::node(i); }, count);
-}
-
-std::vector<int> strong_components_by_tail(int nodes, const std::vector<Arc>& arcs, int* count) {
-  std::vector<std::pair<int, int>> pairs;
-  pairs.reserve(arcs.size());
-  for (const Arc& a : arcs) {
-    if (!pairs.empty() && a.tail < pairs.back().first)
-      throw std::invalid_argument("strong_components_by_tail: arcs out of order of tail");
-    pairs.emplace_back(a.tail, a.head);
-  }
   lemon::StaticDigraph g;
   g.build(nodes, pairs.begin(), pairs.end());
   return components_of(g, nodes, [](int i) { return lemon::StaticDigraph::node(i); }, count);

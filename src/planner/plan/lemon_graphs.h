@@ -23,11 +23,6 @@ struct Arc {
 // SmartDigraph built from them in that order).
 std::vector<int> strong_components(int nodes, const std::vector<Arc>& arcs, int* count);
 
-// The same for arcs in non-decreasing order of tail (a CSR graph's), on LEMON's static
-// digraph: faster, but the numbering may differ from strong_components' (another
-// topological order). Throws std::invalid_argument when the arcs are not in that order.
-std::vector<int> strong_components_by_tail(int nodes, const std::vector<Arc>& arcs, int* count);
-
 // Min-cost flow over uncapacitated `arcs` meeting `supply` (the net outflow each node must
 // send; they sum to zero): the flow on each arc, or nullopt when no flow meets them.
 std::optional<std::vector<long long>> min_cost_flow(int nodes, const std::vector<Arc>& arcs,

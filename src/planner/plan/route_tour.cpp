@@ -377,7 +377,7 @@ class ComponentWalker {
           }
       }
       int count = 0;
-      lemon_graphs::strong_components_by_tail(static_cast<int>(nodes.size()), lemon_arcs_, &count);  // by local tail
+      lemon_graphs::strong_components(static_cast<int>(nodes.size()), lemon_arcs_, &count);
       if (count <= 1) break;
     }
   }

@@ -13,8 +13,8 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <atomic>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -144,17 +144,16 @@ const CoverageSnapshot& CoverageProgression::advance_to(std::size_t steps) {
   if (steps < current_.steps || steps > region_of_step_.size())
     throw std::invalid_argument("CoverageProgression::advance_to: step " + std::to_string(steps) + " is not in [" +
                                 std::to_string(current_.steps) + ", " + std::to_string(region_of_step_.size()) + "]");
-  const std::size_t current_steps_before = current_.steps;
-  std::vector<const MultiPolygon*> fresh;
+  std::vector<std::size_t> fresh;  // regions first crossed since the last call, in order
   for (std::size_t k = current_.steps; k < steps; ++k)
-    if (first_occurrence_[k]) fresh.push_back(&regions_[region_of_step_[k]]);
+    if (first_occurrence_[k]) fresh.push_back(region_of_step_[k]);
   current_.steps = steps;
   current_.plan_length = plan_lengths_[steps];
   current_.added.clear();
   if (fresh.empty()) return current_;
   std::vector<MultiPolygon> copies;
   copies.reserve(fresh.size());
-  for (const MultiPolygon* r : fresh) copies.push_back(*r);
+  for (const std::size_t region : fresh) copies.push_back(regions_[region]);
   current_.added = union_all(copies, threads_);
 
   // Each tile's coverage grows by the pieces of the fresh regions inside it (the regions
@@ -165,9 +164,7 @@ const CoverageSnapshot& CoverageProgression::advance_to(std::size_t steps) {
   const auto tile_index = [&](double v, double lo, double size) {
     return std::clamp(static_cast<long>(std::floor((v - lo) / size)), 0L, static_cast<long>(kTiles) - 1);
   };
-  for (std::size_t k = current_steps_before; k < steps; ++k) {
-    if (!first_occurrence_[k]) continue;
-    const std::size_t region = region_of_step_[k];
+  for (const std::size_t region : fresh) {
     const MultiPolygon& r = regions_[region];
     if (r.empty()) continue;
     const Ring& outer = r.front().outer;  // a Theorem-1 region: one convex polygon

@@ -95,12 +95,22 @@ void expect_no_temporaries(const fs::path& out) {
 }
 
 // Every run folder holds its five files (only job.json when the job failed), and maybe the
-// step viewer and the clip written after planning.
-void expect_complete_runs(const fs::path& out) {
+// step viewer and the clip written after planning. Right after a kill (`after_kill`) it may
+// also hold a temporary of those later files (".viewer.html.tmp.PID.N"): the batch was
+// killed while writing one; --resume removes it.
+void expect_complete_runs(const fs::path& out, bool after_kill = false) {
+  const auto is_later_temporary = [](const std::string& name) {
+    for (const char* later : {".viewer.html.tmp.", ".animation.mp4.tmp.", ".animation.gif.tmp."})
+      if (name.rfind(later, 0) == 0) return true;
+    return false;
+  };
   for (const fs::path& run : testing::run_folders(out)) {
     SCOPED_TRACE(run.string());
     std::set<std::string> names;
-    for (const auto& e : fs::directory_iterator(run)) names.insert(e.path().filename().string());
+    for (const auto& e : fs::directory_iterator(run)) {
+      const std::string name = e.path().filename().string();
+      if (!(after_kill && is_later_temporary(name))) names.insert(name);
+    }
     for (const char* later : {"viewer.html", "animation.mp4", "animation.gif"}) names.erase(later);
     const json job = json::parse(slurp(run / "job.json"));
     if (job["status"] == "ok") EXPECT_EQ(names, kRunFiles);
@@ -519,9 +529,11 @@ TEST_F(BatchCommand, KilledAtRandomMomentsResumesToTheUninterruptedResult) {
     std::this_thread::sleep_for(std::chrono::duration<double>(at_s));
     child.kill(SIGKILL);
     child.wait();  // killed, or finished just before: both must resume to the same result
-    expect_complete_runs(out);
-    // Temporaries as a kill while writing the report or a figure leaves them.
+    expect_complete_runs(out, /*after_kill=*/true);
+    // Temporaries as a kill while writing the report, a figure or a step viewer leaves them.
     fs::create_directories(out / "figures");
+    if (const std::vector<fs::path> runs = testing::run_folders(out); !runs.empty())
+      dir_.write(fs::relative(runs.front() / ".viewer.html.tmp.1.0", dir_.path()).string(), "<html");
     dir_.write(fs::relative(out / ".index.html.tmp.1.0", dir_.path()).string(), "<html");
     dir_.write(fs::relative(out / "figures/.heatmap_square.png.tmp.1.0", dir_.path()).string(), "PNG");
     r = surecover({"batch", config.string(), "--out", out.string(), "--jobs", "2", "--resume"});
@@ -568,7 +580,7 @@ TEST_F(BatchCommand, KilledBatchResumesToTheUninterruptedResult) {
     ASSERT_LT(done, jobs) << "nothing left to resume";
     EXPECT_FALSE(fs::exists(out / "summary.csv"));
     // What the killed batch left is whole run folders (plus temporaries of unfinished ones).
-    expect_complete_runs(out);
+    expect_complete_runs(out, /*after_kill=*/true);
     // Temporaries as a kill leaves them at any moment, also of the top-level files.
     fs::create_directories(out / "runs/room/.theta_9.5.tmp-1-0");
     dir_.write(fs::relative(out / "runs/room/.theta_9.5.tmp-1-0/plan.json", dir_.path()).string(), "{");

@@ -1,5 +1,6 @@
 // Purpose: the surecover command line: one subcommand per job.
 #include "cli/exit_codes.h"
+#include "cli/huge_pages.h"
 #include "cli/animate_command.h"
 #include "cli/batch_command.h"
 #include "cli/import_command.h"
@@ -11,10 +12,16 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstring>
 #include <iostream>
 #include <string>
 
 int main(int argc, char** argv) {
+  // The commands that plan, check or draw plans allocate large buffers: on huge pages
+  // (huge_pages.h). The others start once, quickly.
+  if (argc > 1)
+    for (const char* heavy : {"plan", "batch", "validate", "report", "render", "animate", "import"})
+      if (std::strcmp(argv[1], heavy) == 0) surecover::cli::reexec_with_huge_pages(argv);
   CLI::App app{"surecover: guaranteed coverage plans for a blind, unreliable disk robot"};
   app.require_subcommand(1);
   // Parse errors as one line on stderr, like every other bad input.

@@ -85,6 +85,9 @@ class Child {
     if (pid_ > 0) ::kill(pid_, signal);
   }
 
+  // The process id while it runs (-1 once it has been reaped).
+  pid_t pid() const { return pid_; }
+
   Outcome wait() {
     if (pid_ > 0) {
       while (::waitpid(pid_, &status_, 0) < 0 && errno == EINTR) {

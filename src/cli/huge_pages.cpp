@@ -1,0 +1,35 @@
+// Purpose: re-executing the planning commands with glibc's huge-page tunable (huge_pages.h).
+#include "cli/huge_pages.h"
+
+#include <cstdlib>
+#include <cstring>
+
+#if defined(__linux__) && defined(__GLIBC__)
+#include <unistd.h>
+#endif
+
+namespace surecover::cli {
+
+std::optional<std::string> huge_page_tunables(const char* current_tunables, const char* setting) {
+  if (setting != nullptr && std::strcmp(setting, "0") == 0) return std::nullopt;
+  const std::string current = current_tunables != nullptr ? current_tunables : "";
+  if (current.find("glibc.malloc.hugetlb") != std::string::npos) return std::nullopt;  // the user's choice
+  return current.empty() ? "glibc.malloc.hugetlb=1" : current + ":glibc.malloc.hugetlb=1";
+}
+
+void reexec_with_huge_pages(char** argv) {
+#if defined(__linux__) && defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+  const char* before = std::getenv("GLIBC_TUNABLES");
+  const std::optional<std::string> saved = before != nullptr ? std::optional<std::string>(before) : std::nullopt;
+  const std::optional<std::string> tunables = huge_page_tunables(before, std::getenv("SURECOVER_HUGE_PAGES"));
+  if (!tunables || ::setenv("GLIBC_TUNABLES", tunables->c_str(), 1) != 0) return;
+  ::execv("/proc/self/exe", argv);
+  // The exec failed (no /proc): go on as we are, with the environment as it was.
+  if (saved) ::setenv("GLIBC_TUNABLES", saved->c_str(), 1);
+  else ::unsetenv("GLIBC_TUNABLES");
+#else
+  (void)argv;
+#endif
+}
+
+}  // namespace surecover::cli

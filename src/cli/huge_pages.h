@@ -1,0 +1,24 @@
+// Purpose: the planning commands' large allocations on transparent huge pages. glibc's
+// malloc (2.35 and later) asks the kernel to back its heaps and large blocks with 2 MiB
+// pages when the tunable glibc.malloc.hugetlb=1 is set, and reads tunables only when a
+// process starts: so the command re-executes itself once with the tunable added. The plans
+// are the same; only the page faults of large, short-lived buffers (the graph's edges, the
+// route graph, the flows) get fewer (docs/PERFORMANCE.md).
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace surecover::cli {
+
+// The GLIBC_TUNABLES value to re-execute with, given the current one (nullptr: unset) and
+// SURECOVER_HUGE_PAGES (nullptr: unset; "0" turns huge pages off); nullopt when the process
+// should run as it is: turned off, or the user set glibc.malloc.hugetlb already.
+std::optional<std::string> huge_page_tunables(const char* current_tunables, const char* setting);
+
+// Re-executes this process (/proc/self/exe, the same arguments) with huge_page_tunables'
+// value in GLIBC_TUNABLES. Returns when it does not: nothing to change, a sanitizer build
+// (its allocator is not glibc's), not Linux with glibc, or the exec failed.
+void reexec_with_huge_pages(char** argv);
+
+}  // namespace surecover::cli

@@ -8,6 +8,19 @@
 #include <unistd.h>
 #endif
 
+// Sanitizers bring their own allocator (GCC defines __SANITIZE_*, clang __has_feature).
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define SURECOVER_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+#define SURECOVER_SANITIZED 1
+#endif
+#endif
+
+#if defined(__linux__) && defined(__GLIBC__) && !defined(SURECOVER_SANITIZED)
+#define SURECOVER_REEXEC 1
+#endif
+
 namespace surecover::cli {
 
 std::optional<std::string> huge_page_tunables(const char* current_tunables, const char* setting) {
@@ -17,8 +30,16 @@ std::optional<std::string> huge_page_tunables(const char* current_tunables, cons
   return current.empty() ? "glibc.malloc.hugetlb=1" : current + ":glibc.malloc.hugetlb=1";
 }
 
+bool reexec_supported() {
+#ifdef SURECOVER_REEXEC
+  return true;
+#else
+  return false;
+#endif
+}
+
 void reexec_with_huge_pages(char** argv) {
-#if defined(__linux__) && defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+#ifdef SURECOVER_REEXEC
   const char* before = std::getenv("GLIBC_TUNABLES");
   const std::optional<std::string> saved = before != nullptr ? std::optional<std::string>(before) : std::nullopt;
   const std::optional<std::string> tunables = huge_page_tunables(before, std::getenv("SURECOVER_HUGE_PAGES"));

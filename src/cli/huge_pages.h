@@ -21,4 +21,7 @@ std::optional<std::string> huge_page_tunables(const char* current_tunables, cons
 // (its allocator is not glibc's), not Linux with glibc, or the exec failed.
 void reexec_with_huge_pages(char** argv);
 
+// False where reexec_with_huge_pages never re-executes (those builds).
+bool reexec_supported();
+
 }  // namespace surecover::cli

@@ -102,14 +102,9 @@ Observed plan_through_fifo(const testing::TempDir& dir, const std::string& name)
   return seen;
 }
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kSanitized = true;  // the command does not re-execute: its allocator is the sanitizer's
-#else
-constexpr bool kSanitized = false;
-#endif
 
 TEST(HugePages, PlanRunsWithTheTunableUnlessTurnedOffOrSetByTheUser) {
-  if (kSanitized) GTEST_SKIP() << "sanitizer build";
+  if (!reexec_supported()) GTEST_SKIP() << "this build never re-executes (a sanitizer build, or not glibc on Linux)";
   testing::TempDir dir;
   Observed on, off, users;
   {

@@ -5,7 +5,10 @@
 #include <cstring>
 
 #if defined(__linux__) && defined(__GLIBC__)
+#include <sys/auxv.h>
 #include <unistd.h>
+
+#include <climits>
 #endif
 
 // Sanitizers bring their own allocator (GCC defines __SANITIZE_*, clang __has_feature).
@@ -40,12 +43,22 @@ bool reexec_supported() {
 
 void reexec_with_huge_pages(char** argv) {
 #ifdef SURECOVER_REEXEC
+  // Run as `ld.so surecover ...` (the loader is the executable: no interpreter, AT_BASE 0)
+  // /proc/self/exe is the loader itself; statically linked, there is nothing to gain.
+  if (::getauxval(AT_BASE) == 0) return;
+  // The file, not the magic link: under valgrind or qemu-user, which report the program's
+  // own path here, the exec then runs the program and not the emulator's binary.
+  char path[PATH_MAX];
+  const ssize_t length = ::readlink("/proc/self/exe", path, sizeof path - 1);
+  if (length <= 0) return;
+  path[length] = '\0';
   const char* before = std::getenv("GLIBC_TUNABLES");
   const std::optional<std::string> saved = before != nullptr ? std::optional<std::string>(before) : std::nullopt;
   const std::optional<std::string> tunables = huge_page_tunables(before, std::getenv("SURECOVER_HUGE_PAGES"));
   if (!tunables || ::setenv("GLIBC_TUNABLES", tunables->c_str(), 1) != 0) return;
-  ::execv("/proc/self/exe", argv);
-  // The exec failed (no /proc): go on as we are, with the environment as it was.
+  ::execv(path, argv);
+  // The exec failed (the file was replaced meanwhile, or is gone): go on as we are, with
+  // the environment as it was.
   if (saved) ::setenv("GLIBC_TUNABLES", saved->c_str(), 1);
   else ::unsetenv("GLIBC_TUNABLES");
 #else

@@ -16,9 +16,10 @@ namespace surecover::cli {
 // should run as it is: turned off, or the user set glibc.malloc.hugetlb already.
 std::optional<std::string> huge_page_tunables(const char* current_tunables, const char* setting);
 
-// Re-executes this process (/proc/self/exe, the same arguments) with huge_page_tunables'
-// value in GLIBC_TUNABLES. Returns when it does not: nothing to change, a sanitizer build
-// (its allocator is not glibc's), not Linux with glibc, or the exec failed.
+// Re-executes this process (the file /proc/self/exe names, the same arguments) with
+// huge_page_tunables' value in GLIBC_TUNABLES. Returns when it does not: nothing to change,
+// a sanitizer build (its allocator is not glibc's), not Linux with glibc, the dynamic loader
+// run as the program (`ld.so surecover ...`), or the exec failed.
 void reexec_with_huge_pages(char** argv);
 
 // False where reexec_with_huge_pages never re-executes (those builds).

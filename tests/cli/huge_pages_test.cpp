@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <elf.h>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -13,6 +14,8 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <thread>
@@ -126,6 +129,41 @@ TEST(HugePages, PlanRunsWithTheTunableUnlessTurnedOffOrSetByTheUser) {
   EXPECT_FALSE(on.ccr.empty());
   EXPECT_TRUE(on.ccr == off.ccr);
   EXPECT_TRUE(on.ccr == users.ccr);
+}
+
+// The dynamic loader build/surecover names (its PT_INTERP), or "" when it names none.
+std::string interpreter_of(const std::string& binary) {
+  std::ifstream in(binary, std::ios::binary);
+  Elf64_Ehdr header{};
+  if (!in.read(reinterpret_cast<char*>(&header), sizeof header) || std::memcmp(header.e_ident, ELFMAG, SELFMAG) != 0 ||
+      header.e_ident[EI_CLASS] != ELFCLASS64)
+    return "";
+  for (int i = 0; i < header.e_phnum; ++i) {
+    Elf64_Phdr ph{};
+    in.seekg(static_cast<std::streamoff>(header.e_phoff + static_cast<std::uint64_t>(i) * header.e_phentsize));
+    if (!in.read(reinterpret_cast<char*>(&ph), sizeof ph)) return "";
+    if (ph.p_type != PT_INTERP) continue;
+    std::string path(ph.p_filesz, '\0');
+    in.seekg(static_cast<std::streamoff>(ph.p_offset));
+    if (!in.read(path.data(), static_cast<std::streamsize>(path.size()))) return "";
+    return path.c_str();  // without the terminating NUL
+  }
+  return "";
+}
+
+// Run through the dynamic loader (`ld.so surecover plan ...`), /proc/self/exe is the loader:
+// re-executing that would run the loader on "plan". The command must plan as usual.
+TEST(HugePages, PlanRunThroughTheDynamicLoaderStillPlans) {
+  if (!reexec_supported()) GTEST_SKIP() << "this build never re-executes (a sanitizer build, or not glibc on Linux)";
+  const std::string loader = interpreter_of(SURECOVER_BINARY);
+  if (loader.empty()) GTEST_SKIP() << SURECOVER_BINARY << " names no dynamic loader";
+  testing::TempDir dir;
+  const ScopedEnv tunables("GLIBC_TUNABLES", nullptr), setting("SURECOVER_HUGE_PAGES", nullptr);
+  const std::string command = loader + " " + SURECOVER_BINARY + " plan " + testing::repo_path("maps/small/square.yaml") +
+                              " --theta-max 4 --out " + (dir / "out").string() + " > " + (dir / "log").string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(dir / "log");
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir / "out/ccr.wkt")) << slurp(dir / "log");
 }
 
 }  // namespace

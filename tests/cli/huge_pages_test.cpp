@@ -62,7 +62,6 @@ class ScopedEnv {
 
 struct Observed {
   std::optional<std::string> tunables;  // GLIBC_TUNABLES of the command while it reads its map
-  int exit_code = -1;
   std::string ccr;                      // its ccr.wkt
 };
 
@@ -99,12 +98,10 @@ Observed plan_through_fifo(const testing::TempDir& dir, const std::string& name)
   EXPECT_EQ(::write(fd, map.data(), map.size()), static_cast<ssize_t>(map.size()));  // < PIPE_BUF: at once
   ::close(fd);
   const testing::Outcome r = child.wait();
-  seen.exit_code = r.exit_code;
   EXPECT_EQ(r.exit_code, 0) << r.err;
   seen.ccr = slurp(dir / name / "ccr.wkt");
   return seen;
 }
-
 
 TEST(HugePages, PlanRunsWithTheTunableUnlessTurnedOffOrSetByTheUser) {
   if (!reexec_supported()) GTEST_SKIP() << "this build never re-executes (a sanitizer build, or not glibc on Linux)";

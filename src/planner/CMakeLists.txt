@@ -34,6 +34,7 @@ surecover_library(surecover_planner
     plan/forays.cpp
     plan/route.cpp
     plan/route_paper.cpp
+    plan/reverse_delete.cpp
     plan/route_tour.cpp
     plan/lemon_graphs.cpp
     plan/coverage_curve.cpp

@@ -55,7 +55,9 @@ TEST(ViewerHtml, PageIsSelfContainedWithItsDataInlined) {
   EXPECT_EQ(data["steps"].get<std::size_t>(), plan["steps"].size());
   EXPECT_EQ(data["ccr_area"].get<double>(), plan["ccr_area"].get<double>());
   EXPECT_NEAR(data["blocks"].back()["area"].get<double>(), plan["ccr_area"].get<double>(), 1e-9 * plan["ccr_area"].get<double>());
-  EXPECT_LT(html.size(), plan.dump().size()) << "smaller than the plan it shows";
+  // The data, not the page: the page adds its script and style, the same for every plan
+  // (a short plan of a small map is smaller than them).
+  EXPECT_LT(inlined_data(html).size(), plan.dump().size()) << "its data smaller than the plan it shows";
 }
 
 TEST(ViewerHtml, MapNamesCannotEndTheDataScript) {

@@ -5,6 +5,7 @@
 #include "planner/coverage/coverage_counts.h"
 #include "planner/plan/coverage_curve.h"
 #include "planner/plan/lemon_graphs.h"
+#include "planner/plan/reverse_delete.h"
 #include "planner/plan/scan_ahead.h"
 
 #include <algorithm>
@@ -38,6 +39,11 @@ constexpr std::size_t kTravelArcs = 12;
 // Share of the coverage tolerance the reverse delete may spend: the rest absorbs the
 // difference between the grid's estimate and the exact union.
 constexpr double kToleranceSpent = 0.5;
+// Samples a drop is charged on top of those only it covers: the grid misses the slivers
+// narrower than its spacing that only the dropped edge covered. Without it, the many drops
+// of edges with no sample of their own lost simple at 1 degree and open at 1.5 degrees
+// 0.0010 and 0.0012 of W against Algorithm 1 over the same graph.
+constexpr double kSliverSamplesPerDrop = 1.0;
 
 Vec2 middle(const Vec2& a, const Vec2& b) { return 0.5 * (a + b); }
 double length_of(const Node& n) { return n.length; }
@@ -719,8 +725,9 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
   choose();
   route.covered_samples = tracker.covered_samples();
 
-  // Reverse delete: drop chosen edges, least unique area per metre first, while the samples
-  // given up stay within the tolerance (or above the target).
+  // Reverse delete: drop chosen edges, fewest samples only they cover (plus the sliver
+  // charge) per metre first, while the samples given up stay within the tolerance (or above
+  // the target).
   double budget = settings.coverage_target
                       ? std::max(0.0, static_cast<double>(tracker.covered_samples()) - static_cast<double>(target_samples))
                       : kToleranceSpent * settings.coverage_tolerance * free_area / sample_area;
@@ -730,7 +737,7 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
   const auto rows_of_chosen = [&](std::size_t e) -> const CoverageGrid::SampleRows& {
     return rows[static_cast<std::size_t>(rows_index[e])];
   };
-  const auto reverse_delete = [&](std::vector<std::size_t>& tasks, const std::vector<std::size_t>& also_crossed) {
+  const auto drop_chosen = [&](std::vector<std::size_t>& tasks, const std::vector<std::size_t>& also_crossed) {
     CoverageCounts counts(in.map.environment(), in.coverage_grid);
     if (!counts.same_samples(tracker.grid()))  // both are made here, over W, with one spacing
       throw std::logic_error("route_tour: the reverse delete's counts and the tracker sample different points");
@@ -739,19 +746,19 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
     for (const std::size_t e : tasks) counts.add(rows_of_chosen(e)), added[e] = 1;
     for (const std::size_t e : also_crossed)
       if (!added[e]) counts.add(in.regions(e)), added[e] = 1;
-    std::vector<std::pair<double, std::size_t>> order;
-    for (const std::size_t e : tasks) order.push_back({static_cast<double>(counts.unique(rows_of_chosen(e))) / cost(e), e});
-    std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    std::vector<char> dropped(g.edges().size(), 0);
-    for (const auto& [ratio, e] : order) {
-      const CoverageGrid::SampleRows& r = rows_of_chosen(e);
-      const double lost = static_cast<double>(counts.unique(r));
-      if (lost > budget) continue;
-      budget -= lost;
-      counts.remove(r);
-      dropped[e] = 1;
-    }
-    std::erase_if(tasks, [&](std::size_t e) { return dropped[e] != 0; });
+    // Ranked by the counts left after the drops before, not once by those before any drop:
+    // ranking once spent the budget on edges whose partners had gone meanwhile
+    // (docs/PLANNER.md, "The reverse delete's order").
+    DropCandidates drops;
+    drops.count = tasks.size();
+    drops.unique = [&](std::size_t i) { return counts.unique(rows_of_chosen(tasks[i])); };
+    drops.remove = [&](std::size_t i) { counts.remove(rows_of_chosen(tasks[i])); };
+    drops.metres = [&](std::size_t i) { return cost(tasks[i]); };
+    const std::vector<char> dropped = reverse_delete(drops, budget, kSliverSamplesPerDrop);
+    std::vector<std::size_t> kept;
+    for (std::size_t i = 0; i < tasks.size(); ++i)
+      if (!dropped[i]) kept.push_back(tasks[i]);
+    tasks = std::move(kept);
   };
 
   // Order: a rural postman walk per component, joined by the transitions.
@@ -798,7 +805,7 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
     return r;
   };
 
-  reverse_delete(chosen, {});
+  drop_chosen(chosen, {});
   Route walked = walk_chain(chosen);
   // Without a target, that walk is the plan: it crosses every chosen edge (or one
   // interchangeable with it), so it gives up no more than the tolerance. Dropping then the
@@ -812,7 +819,7 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
     // of a chosen one, which covers a little differently): while it falls short, more
     // edges are chosen, by the same greedy, for the samples missing.
     const std::size_t before = chosen.size();
-    reverse_delete(chosen, walked.steps);
+    drop_chosen(chosen, walked.steps);
     if (chosen.size() < before) walked = walk_chain(chosen);
     const auto walked_samples = [&](const Route& r) {
       CoverageTracker t = fine_tracker();

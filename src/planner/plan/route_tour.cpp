@@ -725,9 +725,9 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
   choose();
   route.covered_samples = tracker.covered_samples();
 
-  // Reverse delete: drop chosen edges, fewest samples only they cover (plus the sliver
-  // charge) per metre first, while the samples given up stay within the tolerance (or above
-  // the target).
+  // Reverse delete (plan/reverse_delete.h): drop chosen edges, fewest samples only they
+  // cover (plus the sliver charge) per metre as the counts stand after the drops before,
+  // while the samples given up stay within the tolerance (or above the target).
   double budget = settings.coverage_target
                       ? std::max(0.0, static_cast<double>(tracker.covered_samples()) - static_cast<double>(target_samples))
                       : kToleranceSpent * settings.coverage_tolerance * free_area / sample_area;
@@ -746,9 +746,6 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
     for (const std::size_t e : tasks) counts.add(rows_of_chosen(e)), added[e] = 1;
     for (const std::size_t e : also_crossed)
       if (!added[e]) counts.add(in.regions(e)), added[e] = 1;
-    // Ranked by the counts left after the drops before, not once by those before any drop:
-    // ranking once spent the budget on edges whose partners had gone meanwhile
-    // (docs/PLANNER.md, "The reverse delete's order").
     DropCandidates drops;
     drops.count = tasks.size();
     drops.unique = [&](std::size_t i) { return counts.unique(rows_of_chosen(tasks[i])); };

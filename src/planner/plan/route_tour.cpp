@@ -271,16 +271,41 @@ Chain choose_chain(const RouteInputs& in, const RouteGraph& route, const Compone
   for (std::size_t c = 0; c < n; ++c)
     with_edges += std::any_of(lists.arcs[c].begin(), lists.arcs[c].end(), is_edge) ? 1 : 0;
   CoverageGrid grid(in.map.environment(), kChainSpacing);
+  const auto is_marked = [&](std::size_t a) {
+    return is_edge(a) && representative[static_cast<std::size_t>(route.arcs[a].edge)];
+  };
+  // The component with the most such edges (the first of those) is marked last, and only
+  // until its area exceeds all the others' together: then every chain through it beats
+  // every chain that avoids it, and chains through it differ only in the other
+  // components, so the chain is the one its whole area gives (areas are sample counts,
+  // exact in doubles). Usually one component holds nearly every edge (maze at 0.5
+  // degrees: 1.6 s of marking for the chain before).
+  std::size_t largest = 0, largest_count = 0;
+  for (std::size_t c = 0; c < n; ++c) {
+    const auto count = static_cast<std::size_t>(std::count_if(lists.arcs[c].begin(), lists.arcs[c].end(), is_marked));
+    if (count > largest_count) largest = c, largest_count = count;
+  }
+  double others = 0.0;
   for (std::size_t c = 0; c < n; ++c) {
     if (with_edges == 1) {  // one component with a cycle: its area orders nothing
       area[c] = std::any_of(lists.arcs[c].begin(), lists.arcs[c].end(), is_edge) ? 1.0 : 0.0;
       continue;
     }
+    if (c == largest) continue;
     grid.clear();
     for (const std::size_t a : lists.arcs[c])
-      if (is_edge(a) && representative[static_cast<std::size_t>(route.arcs[a].edge)])
-        grid.mark(in.regions(static_cast<std::size_t>(route.arcs[a].edge)));
+      if (is_marked(a)) grid.mark(in.regions(static_cast<std::size_t>(route.arcs[a].edge)));
     area[c] = static_cast<double>(grid.covered());
+    others += area[c];
+  }
+  if (with_edges != 1 && n > 0) {
+    grid.clear();
+    for (const std::size_t a : lists.arcs[largest]) {
+      if (!is_marked(a)) continue;
+      grid.mark(in.regions(static_cast<std::size_t>(route.arcs[a].edge)));
+      if (static_cast<double>(grid.covered()) > others) break;
+    }
+    area[largest] = static_cast<double>(grid.covered());
   }
   const auto component_of = [&](int node) { return static_cast<std::size_t>(route.component[static_cast<std::size_t>(node)]); };
   std::vector<std::vector<std::size_t>> out(n);

@@ -16,6 +16,7 @@
 #include <boost/geometry/algorithms/is_valid.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -331,6 +332,61 @@ TEST(CoverageGrid, BandsAndSamplesOutsideWKeepCountsExact) {
   }
   EXPECT_GT(nonzero, 20u);
   EXPECT_GT(zero, 2u);  // late queries fall in covered space: the skips are exercised
+}
+
+TEST(CoverageGrid, RowsOfHoldExactlyTheSamplesOfEachRow) {
+  // rows_of skips the blocks and bands its region misses (a long step far beyond what its
+  // uncertainty lets it cover is a blob at its source end, and most rows of its bounding
+  // box are empty). Every row must still hold exactly the samples whose centres lie in the
+  // region's row there: brute force over the bounding box, sample by sample.
+  const double spacing = 0.01;
+  const CoverageGrid grid({0, 0}, {12, 12}, spacing);
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> v(0.5, 11.5), end(0.5, 1.5), small(-0.03, 0.03), wide(0.8, 1.6);
+  std::size_t empty_rows = 0, sampled_rows = 0;
+  for (int k = 0; k < 60; ++k) {
+    // Half of them 10 m steps up or across from a point-like source to a landing about a
+    // metre wide (the blob at the source), half random and narrow.
+    const bool blob = k % 2 == 0;
+    Vec2 p(v(rng), v(rng)), p2(v(rng), v(rng));
+    if (blob) {
+      p = Vec2(v(rng), end(rng)), p2 = Vec2(v(rng), 11.0 + end(rng) - 1.0);
+      if (k % 4 == 0) std::swap(p.x(), p.y()), std::swap(p2.x(), p2.y());
+    }
+    const Vec2 q = p + Vec2(small(rng), small(rng));
+    const Vec2 q2 = p2 + (blob ? Vec2(wide(rng), wide(rng)) : Vec2(small(rng), small(rng)));
+    const StepRegion s{p, q, p2, q2, kRho};
+    const CoverageGrid::SampleRows rows = grid.rows_of(s);
+    const auto [lo, hi] = s.bounds();
+    const long r0 = std::max(0L, static_cast<long>(std::floor(lo.y() / spacing)) - 1);
+    const long r1 = std::min(grid.row_count() - 1, static_cast<long>(std::ceil(hi.y() / spacing)) + 1);
+    for (long r = r0; r <= r1; ++r) {
+      const double y = (static_cast<double>(r) + 0.5) * spacing;
+      const auto span = s.row(y);
+      long first = -1, last = -2;  // the samples of row r inside the span
+      if (span)
+        for (long c = 0; c < grid.column_count(); ++c) {
+          const double x = (static_cast<double>(c) + 0.5) * spacing;
+          if (x < span->first || x > span->second) continue;
+          if (first < 0) first = c;
+          last = c;
+        }
+      const long i = r - rows.first_row;
+      const bool listed = i >= 0 && i < static_cast<long>(rows.c0.size()) && rows.c0[static_cast<std::size_t>(i)] <=
+                                                                                  rows.c1[static_cast<std::size_t>(i)];
+      if (first < 0) {
+        EXPECT_FALSE(listed) << k << " row " << r;
+        ++empty_rows;
+        continue;
+      }
+      ++sampled_rows;
+      ASSERT_TRUE(listed) << k << " row " << r;
+      EXPECT_EQ(rows.c0[static_cast<std::size_t>(i)], first) << k << " row " << r;
+      EXPECT_EQ(rows.c1[static_cast<std::size_t>(i)], last) << k << " row " << r;
+    }
+  }
+  EXPECT_GT(sampled_rows, 1000u);
+  EXPECT_GT(empty_rows, 5000u) << empty_rows;  // the skipped rows are exercised
 }
 
 TEST(CoverageCounts, SampleRowsCountWhatTheirRegionCounts) {

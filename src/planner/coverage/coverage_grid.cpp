@@ -168,21 +168,25 @@ void CoverageGrid::for_each_row(const StepRegion& region, bool skip_covered, Row
   // extent once that is known (narrower than the bounding box when the region is slanted).
   long w0 = b0, w1 = b1;
   for (long r = r0; r <= r1; ++r) {
-    // Blocks (64 rows), then bands (8 rows), whose chunks under the region's extent there
-    // are all full have nothing to count: skipped without computing their rows (most of a
-    // region, late in a choice of forays).
-    if (skip_covered && (r % kBlockRows == 0 || r == r0)) {
+    // Blocks (64 rows), then bands (8 rows), that the region misses (its extent there holds
+    // no sample) or, with skip_covered, whose chunks under its extent are all full have
+    // nothing to visit: skipped without computing their rows. The region misses most rows
+    // of its bounding box when it is a blob at one end of a long step (open at 1.5 degrees:
+    // 66 % of its rows), and is covered over most of them late in a choice of forays.
+    if (r % kBlockRows == 0 || r == r0) {
       const long last = std::min(r1, (r / kBlockRows + 1) * kBlockRows - 1);
       long e0 = 0, e1 = 0;
-      if (extent_full(r, last, e0, e1, [&](long c0, long c1) { return block_full(r / kBlockRows, c0, c1); })) {
+      if (extent_full(r, last, e0, e1,
+                      [&](long c0, long c1) { return skip_covered && block_full(r / kBlockRows, c0, c1); })) {
         r = last;
         continue;
       }
     }
-    if (skip_covered && (r % kBandRows == 0 || r == r0)) {
+    if (r % kBandRows == 0 || r == r0) {
       const long last = std::min(r1, (r / kBandRows + 1) * kBandRows - 1);
       long e0 = 0, e1 = 0;
-      if (extent_full(r, last, e0, e1, [&](long c0, long c1) { return band_full(r / kBandRows, c0, c1); })) {
+      if (extent_full(r, last, e0, e1,
+                      [&](long c0, long c1) { return skip_covered && band_full(r / kBandRows, c0, c1); })) {
         r = last;
         continue;
       }

@@ -226,6 +226,36 @@ TEST(GraphBuilder, LandingSegmentsOnArcsLieOnTheirArcsAndCanBeTurnedOff) {
   for (std::size_t v = 0; v < faces_only.nodes().size(); ++v) EXPECT_FALSE(faces_only.on_arc(static_cast<int>(v)));
 }
 
+TEST(GraphBuilder, NoLandingSegmentIsHeldSnuglyByAnotherOfItsRound) {
+  // Dense fans give many nearly equal images of one place; a node placed earlier in the
+  // round that holds another within `snug` times its length makes that one redundant (as a
+  // node already in the graph does for the image itself). Checked on a round with room for
+  // every candidate and on one with a small budget (which then goes to other places, not to
+  // near copies).
+  const Environment env = load("maps/small/two_rooms_door.yaml");
+  const ConditionedMap map(env, 0.3);
+  const ConfigurationSpace& cs = map.cspace();
+  const std::vector<Node> nodes = place_layers(cs, table_one_layers());
+  const double tol = cs.tolerance();
+  for (const std::size_t budget : {std::size_t{100000}, std::size_t{40}}) {
+    LandingSettings ls;
+    ls.theta_max = 1 * kDeg;
+    ls.max_new = budget;
+    ls.max_new_on_arcs = budget;
+    ls.threads = 2;
+    const std::vector<Node> landed = landing_segments(map.rays(), nodes, 0, ls);
+    ASSERT_GT(landed.size(), 10u) << budget;
+    EXPECT_LE(landed.size(), 2 * budget) << budget;
+    const auto holds = [&](const Node& h, const Node& n) {
+      return h.face == n.face && h.start <= n.start + tol && h.start + h.length >= n.start + n.length - tol &&
+             h.length <= ls.snug * n.length * (1 - 1e-9);
+    };
+    for (std::size_t i = 0; i < landed.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        EXPECT_FALSE(holds(landed[j], landed[i])) << budget << " " << j << " holds " << i;
+  }
+}
+
 TEST(GraphBuilder, TheGraphDoesNotDependOnTheThreadCount) {
   const Environment env = load("maps/small/room_with_hole.yaml");
   const ConditionedMap map(env, 0.3);

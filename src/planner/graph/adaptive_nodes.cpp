@@ -68,10 +68,16 @@ struct Candidate {
 // The nodes of each face as (start, end) sorted by start, for "who holds [s0, s1]".
 class FaceIndex {
  public:
+  explicit FaceIndex(std::size_t faces) : by_face_(faces) {}
   FaceIndex(std::size_t faces, const std::vector<Node>& nodes) : by_face_(faces) {
     for (const Node& n : nodes)
       by_face_[static_cast<std::size_t>(n.face)].push_back({n.start, n.start + n.length});
     for (auto& v : by_face_) std::sort(v.begin(), v.end());
+  }
+  // Adds [s0, s1] on `face` (arc lengths, metres), keeping the order.
+  void add(int face, double s0, double s1) {
+    auto& v = by_face_[static_cast<std::size_t>(face)];
+    v.insert(std::upper_bound(v.begin(), v.end(), std::pair{s0, s1}), std::pair{s0, s1});
   }
   // Length of the shortest node holding [s0, s1] (within tol), or infinity.
   double snuggest(int face, double s0, double s1, double tol) const {
@@ -222,18 +228,27 @@ std::vector<Node> landing_segments(const RayShooter& rays, const std::vector<Nod
   all.erase(std::unique(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) { return a.key() == b.key(); }),
             all.end());
   // Faces and arcs each up to their own limit, faces first; within each, highest score
-  // first and then by key (a total order: only the ones taken need sorting).
+  // first and then by key (a total order). A candidate that a node taken before it in this
+  // round holds snugly is skipped, as it would be for a node already in the graph: dense
+  // fans give many nearly equal images of one place, which took the budget from other places
+  // (room_32_32_4, rooms joined by doors: at 2 degrees 0.647 -> 0.908 of W).
   std::vector<Node> out;
   const auto by_score = [](const Candidate& a, const Candidate& b) {
     return a.score != b.score ? a.score > b.score : a.key() < b.key();
   };
   const auto arcs_begin =
       std::stable_partition(all.begin(), all.end(), [&](const Candidate& c) { return !cs.is_arc(c.face); });
+  FaceIndex taken(static_cast<std::size_t>(cs.primitive_count()));
   for (const auto& [first, last, limit] : {std::tuple{all.begin(), arcs_begin, s.max_new},
                                            std::tuple{arcs_begin, all.end(), s.max_new_on_arcs}}) {
-    const auto taken = first + static_cast<std::ptrdiff_t>(std::min<std::size_t>(limit, static_cast<std::size_t>(last - first)));
-    std::partial_sort(first, taken, last, by_score);
-    for (auto c = first; c != taken; ++c) out.push_back(node_on_primitive(cs, c->face, c->s0, c->s1, kLandingLayer + c->level));
+    std::sort(first, last, by_score);
+    std::size_t count = 0;
+    for (auto c = first; c != last && count < limit; ++c) {
+      if (taken.snuggest(c->face, c->s0, c->s1, tol) <= s.snug * (c->s1 - c->s0)) continue;
+      taken.add(c->face, c->s0, c->s1);
+      out.push_back(node_on_primitive(cs, c->face, c->s0, c->s1, kLandingLayer + c->level));
+      ++count;
+    }
   }
   return out;
 }

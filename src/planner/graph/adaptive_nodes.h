@@ -36,7 +36,8 @@ struct LandingSettings {
 // Landing segments of safe actions from nodes[sources_begin, nodes.size()), headings
 // theta_max / 2 apart over every direction into C. Returns the new nodes (not yet in
 // `nodes`), most precise first: ranked by how much shorter than the snuggest node already
-// holding them they are. Deterministic.
+// holding them they are. None of them is held snugly (within `snug` times its length) by a
+// node of `nodes` or by one returned before it. Deterministic.
 std::vector<Node> landing_segments(const RayShooter& rays, const std::vector<Node>& nodes,
                                    std::size_t sources_begin, const LandingSettings& settings);
 

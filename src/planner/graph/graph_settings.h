@@ -30,7 +30,7 @@ struct AdaptiveGraphSettings {
   // In [kMinMaxEdges, kMaxMaxEdges]. Not a bound on the final graph: the landing nodes it
   // admits may have more edges each than the sample's.
   std::size_t max_edges = 600000;
-  int landing_rounds = 3;        // rounds of landing segments (0: none)
+  int landing_rounds = 4;        // rounds of landing segments (0: none)
   double min_segment = 0.02;     // metres: the shortest segment placed
   bool face_segments = true;     // faces shorter than the smallest layer get segments
   bool corner_segments = true;   // short segments ending where two faces meet

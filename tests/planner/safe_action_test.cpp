@@ -7,6 +7,7 @@
 
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 namespace surecover {
 namespace {
@@ -177,6 +178,124 @@ TEST(SafeAction, FromASubArcOnlyHeadingsAwayFromTheCornerAreSafe) {
   // Along the tangent at one end of the sub-arc: the other end's radial is against it.
   const double along = angle_of(left_normal(landed->p - arc.centre));
   EXPECT_FALSE(next_possible_states(c.w.rays, on_arc, along, theta));
+}
+
+// A room with pillars, a wall stub and a convex corner: fans from several sources meet
+// faces, arcs, occluders and corners.
+Polygon cluttered_room() {
+  Polygon p;
+  p.outer = {{0, 0}, {12, 0}, {12, 4}, {9, 4}, {9, 8}, {0, 8}};
+  p.holes.push_back({{3, 3}, {3.4, 3}, {3.4, 3.4}, {3, 3.4}});
+  p.holes.push_back({{6, 5}, {7.5, 5}, {7.5, 5.2}, {6, 5.2}});
+  p.holes.push_back({{1.5, 6}, {1.7, 6}, {1.7, 6.2}, {1.5, 6.2}});
+  return p;
+}
+
+// The headings of a landing fan (theta/2 apart), every third first, as the graph asks them.
+std::vector<double> fan_order(double theta, std::vector<double>* fan) {
+  for (double rel = -std::numbers::pi / 2 + theta + 1e-6 + 0.25 * theta; rel < std::numbers::pi / 2 - theta - 1e-6;
+       rel += 0.5 * theta)
+    fan->push_back(rel);
+  std::vector<double> order;
+  for (const bool anchors : {true, false})
+    for (std::size_t k = 0; k < fan->size(); ++k)
+      if ((k % 3 == 0 || k + 1 == fan->size()) == anchors) order.push_back((*fan)[k]);
+  return order;
+}
+
+// Sources on every face, and on every arc, of dC: short ones and long ones.
+std::vector<StateSegment> sources_of(const World& w) {
+  std::vector<StateSegment> sources;
+  for (std::size_t f = 0; f < w.cs.faces().size(); ++f) {
+    const Face& face = w.cs.faces()[f];
+    for (const double share : {0.02, 0.3}) {
+      const double len = std::min(share * face.length(), 0.5);
+      const Vec2 mid = 0.5 * (face.a + face.b);
+      sources.push_back({mid - 0.5 * len * face.unit(), mid + 0.5 * len * face.unit(), face.inward_normal(), static_cast<int>(f)});
+    }
+  }
+  for (std::size_t k = 0; k < w.cs.arcs().size(); ++k) {
+    const Arc& arc = w.cs.arcs()[k];
+    const double s = 0.5 * arc.length();
+    const Vec2 middle = arc.point_at_length(s);
+    sources.push_back({arc.point_at_length(s - 0.01), arc.point_at_length(s + 0.01), (middle - arc.centre) / arc.radius,
+                       static_cast<int>(w.cs.faces().size() + k)});
+  }
+  return sources;
+}
+
+TEST(SafeActionsFrom, AnswersAsNextPossibleStatesToTheBitWithFewerShots) {
+  const World w(cluttered_room());
+  for (const double theta : {0.5 * kDeg, 2 * kDeg}) {
+    std::size_t asked = 0, bracketed = 0;
+    for (const StateSegment& from : sources_of(w)) {
+      SafeActionsFrom actions(w.rays, from, theta);
+      std::vector<double> fan;
+      for (const double rel : fan_order(theta, &fan)) {
+        const double u = angle_of(from.inward) + rel;
+        const auto got = actions(u);
+        const auto want = next_possible_states(w.rays, from, u, theta);
+        ASSERT_EQ(got.has_value(), want.has_value()) << "face " << from.face << " heading " << u;
+        if (!want) continue;
+        EXPECT_EQ(got->face, want->face);
+        EXPECT_EQ(got->p.x(), want->p.x());
+        EXPECT_EQ(got->p.y(), want->p.y());
+        EXPECT_EQ(got->q.x(), want->q.x());
+        EXPECT_EQ(got->q.y(), want->q.y());
+      }
+      asked += fan.size();
+      bracketed += actions.bracketed();
+      EXPECT_EQ(actions.tested() + actions.bracketed(), fan.size());
+    }
+    // Most safe headings of a fan land on the same face as their neighbours.
+    EXPECT_GT(bracketed, asked / 4) << "theta " << theta;
+  }
+}
+
+TEST(SafeActionsFrom, BracketedLandingsHoldEveryExecution) {
+  const World w(cluttered_room());
+  const double theta = 1.5 * kDeg;
+  std::size_t checked = 0;
+  for (const StateSegment& from : sources_of(w)) {
+    SafeActionsFrom actions(w.rays, from, theta);
+    std::vector<double> fan;
+    for (const double rel : fan_order(theta, &fan)) {
+      const double u = angle_of(from.inward) + rel;
+      const std::size_t before = actions.bracketed();
+      const auto t = actions(u);
+      if (!t || actions.bracketed() == before) continue;
+      // Executions shot one by one: starts across the segment, headings across the range.
+      for (int i = 0; i <= 8; ++i)
+        for (int k = 0; k <= 8; ++k) {
+          const Vec2 x = from.p + 0.125 * i * (from.q - from.p);
+          const auto hit = w.rays.shoot(x, u + theta * (0.25 * k - 1.0));
+          ASSERT_TRUE(hit);
+          ASSERT_EQ(w.cs.primitive_id(hit->primitive), t->face);
+          const Face& g = w.cs.faces()[static_cast<std::size_t>(t->face)];
+          const double s = g.unit().dot(hit->point - g.a);
+          EXPECT_GE(s, g.unit().dot(t->p - g.a) - 1e-9);
+          EXPECT_LE(s, g.unit().dot(t->q - g.a) + 1e-9);
+          ++checked;
+        }
+    }
+  }
+  EXPECT_GT(checked, 0u);
+}
+
+TEST(SafeActionsFrom, SafeHeadingsFarApartDoNotBracketAnOccluderBetweenThem) {
+  // A pillar straight above the source: headings 15 degrees either side pass it and are
+  // safe, straight up is not. 30 degrees apart bracket nothing: straight up is shot.
+  Polygon p = room(10, 5);
+  p.holes.push_back({{4.95, 2.5}, {5.05, 2.5}, {5.05, 2.6}, {4.95, 2.6}});
+  const World w(p);
+  const double theta = 1 * kDeg;
+  const StateSegment from = w.bottom(4.95, 5.05);
+  SafeActionsFrom actions(w.rays, from, theta);
+  ASSERT_TRUE(actions(std::numbers::pi / 2 - 15 * kDeg));
+  ASSERT_TRUE(actions(std::numbers::pi / 2 + 15 * kDeg));
+  EXPECT_FALSE(actions(std::numbers::pi / 2));
+  EXPECT_EQ(actions.bracketed(), 0u);
+  EXPECT_EQ(actions.tested(), 3u);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <thread>
 #include <tuple>
 
@@ -55,6 +56,10 @@ constexpr double kLevelRatio = 1.25;
 constexpr double kUnitsPerLevel = 8.0;
 
 constexpr double kUnheld = std::numeric_limits<double>::infinity();
+
+// A landing fan's headings are theta/2 apart; every kFanStride-th is asked first (1.5 theta
+// apart: less than the 2 theta that lets two safe ones bracket those between).
+constexpr std::size_t kFanStride = 3;
 
 struct Candidate {
   int face;
@@ -173,8 +178,16 @@ std::vector<Node> landing_segments(const RayShooter& rays, const std::vector<Nod
       const StateSegment from = state_of(nodes[i], cs);
       const double base = angle_of(from.inward);
       std::vector<Candidate>& out = per_source[i - sources_begin];
-      for (double rel = lo + 0.5 * step; rel < hi; rel += step) {
-        const auto t = next_possible_states(rays, from, base + rel, theta);
+      // The fan's headings, every third asked first: two safe neighbours 1.5 theta apart
+      // on one face bracket the two between them (SafeActionsFrom: no ray for those).
+      std::vector<double> fan;
+      for (double rel = lo + 0.5 * step; rel < hi; rel += step) fan.push_back(rel);
+      SafeActionsFrom actions(rays, from, theta);
+      std::vector<std::optional<Transition>> landed(fan.size());
+      for (const bool anchors : {true, false})
+        for (std::size_t k = 0; k < fan.size(); ++k)
+          if ((k % kFanStride == 0 || k + 1 == fan.size()) == anchors) landed[k] = actions(base + fan[k]);
+      for (const std::optional<Transition>& t : landed) {
         if (!t) continue;
         const bool on_arc = cs.is_arc(t->face);
         if (on_arc && s.max_new_on_arcs == 0) continue;

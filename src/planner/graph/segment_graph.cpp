@@ -10,6 +10,7 @@
 #include <bit>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <thread>
 
 namespace surecover {
@@ -17,6 +18,10 @@ namespace {
 
 // Margin (radians) kept between an extremal heading and the source face's direction.
 constexpr double kHeadingMargin = 1e-6;
+
+// Headings asked first in a face's targets are at most this many theta_max apart, under the
+// 2 that lets two safe ones bracket those between (SafeActionsFrom).
+constexpr double kAnchorSpacing = 1.9;
 
 // Radians taken off 2 theta_max in the subtended-angle test (rounding of hit points).
 constexpr double kSpreadSlack = 1e-6;
@@ -83,6 +88,16 @@ std::vector<Edge> SegmentGraph::edges_to(const RayShooter& rays, const StateSegm
   const double sin_spread = std::sin(spread);
   const double inward_angle = angle_of(from.inward);
   const double margin = heading_margin(cs, from);
+  SafeActionsFrom actions(rays, from, theta_max);
+  struct Test {
+    std::size_t j;       // target node
+    double u;            // heading, radians
+    double rel;          // u relative to from.inward
+    std::optional<Transition> next;
+  };
+  std::vector<Test> tests;
+  std::vector<std::size_t> order;
+  std::vector<char> anchor;
   std::size_t k = 0;
   while (k < targets.size()) {
     const std::size_t g = static_cast<std::size_t>(nodes_[targets[k]].face);
@@ -104,6 +119,10 @@ std::vector<Edge> SegmentGraph::edges_to(const RayShooter& rays, const StateSegm
       if (cross(gdir, from.p - face.a) <= tol || cross(gdir, from.q - face.a) <= tol) continue;
       if (!landing_actions(from.p, from.q, face.a, face.b, inward_angle, theta_max, margin)) continue;
     }
+    // The targets' headings (the middles of their landing intervals), then the safe-action
+    // test at each: headings up to 1.9 theta_max apart asked first, so that two safe ones
+    // bracket those between (SafeActionsFrom); the edges in the targets' order.
+    tests.clear();
     for (const std::size_t j : on_face) {
       const Node& target = nodes_[j];
       // On an arc the target is the chord: rays that cross it between the sub-arc's ends
@@ -126,8 +145,30 @@ std::vector<Edge> SegmentGraph::edges_to(const RayShooter& rays, const StateSegm
       const auto interval =
           landing_actions(from.p, from.q, target.p, target.q, inward_angle, theta_max, margin);
       if (!interval) continue;
-      const double u = wrap_angle(interval->middle());
-      const auto next = next_possible_states(rays, from, u, theta_max);
+      tests.push_back({j, wrap_angle(interval->middle()), wrap_angle(interval->middle() - inward_angle), std::nullopt});
+    }
+    order.resize(tests.size());
+    for (std::size_t t = 0; t < tests.size(); ++t) order[t] = t;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return tests[a].rel != tests[b].rel ? tests[a].rel < tests[b].rel : a < b;
+    });
+    // Anchors: the first and the last heading, and each time the next heading is out of
+    // reach of the last anchor, the furthest one within reach (or that next one itself).
+    anchor.assign(tests.size(), 0);
+    if (!order.empty()) anchor[order.front()] = anchor[order.back()] = 1;
+    for (std::size_t i = 1, last = 0; i < order.size(); ++i)
+      while (tests[order[i]].rel - tests[order[last]].rel > kAnchorSpacing * theta_max) {
+        last = i - 1 > last ? i - 1 : i;
+        anchor[order[last]] = 1;
+      }
+    for (const bool anchors : {true, false})
+      for (const std::size_t t : order)
+        if (static_cast<bool>(anchor[t]) == anchors) tests[t].next = actions(tests[t].u);
+    for (const Test& test : tests) {
+      const std::size_t j = test.j;
+      const Node& target = nodes_[j];
+      const double u = test.u;
+      const std::optional<Transition>& next = test.next;
       if (!next || next->face != static_cast<int>(g)) continue;
       // Landing inside the target, by arc length along its face or arc.
       double sp = 0.0;

@@ -67,6 +67,15 @@ bool segment_meets(const HalfPlanes& planes, const Vec2& a, const Vec2& b) {
 
 // Does the arc meet the intersection of the half-planes (a convex polygon)? Either an end
 // point is inside, or the arc crosses one of the polygon's sides.
+constexpr double kMinSine = 1e-9;
+
+// Two safe actions bracket another only when their headings are less than 2 theta_max
+// apart by this share (rounding of headings never opens a gap between their ranges).
+constexpr double kBracketShare = 1.0 - 1e-9;
+// A bracketed landing's rays must meet the face at least this share of its length from its
+// ends: there another primitive meets it, which a shot might report instead.
+constexpr double kEndMargin = 1e-6;
+
 bool arc_meets(const HalfPlanes& planes, const Arc& arc) {
   if (inside(planes, arc.first()) || inside(planes, arc.last())) return true;
   // Intersect the circle with each boundary line, keep points inside all other planes.
@@ -119,40 +128,32 @@ bool region_is_clear(const RayShooter& rays, const Vec2* corners, int count, dou
   return true;
 }
 
-std::optional<Transition> next_possible_states(const RayShooter& rays, const StateSegment& from,
-                                               double u, double theta_max) {
-  const ConfigurationSpace& cs = rays.cspace();
-  const double lo_heading = u - theta_max;
-  const double hi_heading = u + theta_max;
-  // Both extremal headings (and so all between) must point strictly into C.
-  constexpr double kMinSine = 1e-9;
-  const Vec2 lo_direction = direction(lo_heading);
-  const Vec2 hi_direction = direction(hi_heading);
-  const bool from_arc = from.face >= 0 && cs.is_arc(from.face);
-  if (from_arc) {
+namespace {
+
+// Both extremal headings (and so all between) point strictly into C from `from`.
+bool points_into_c(const ConfigurationSpace& cs, const StateSegment& from, const Vec2& lo_direction,
+                   const Vec2& hi_direction) {
+  if (from.face >= 0 && cs.is_arc(from.face)) {
     // Away from the centre at both ends of the sub-arc (so at every point between).
     const Arc& arc = cs.arc_of(from.face);
     for (const Vec2& x : {from.p, from.q}) {
       const Vec2 radial = (x - arc.centre) / arc.radius;
-      if (lo_direction.dot(radial) <= kMinSine || hi_direction.dot(radial) <= kMinSine) return std::nullopt;
+      if (lo_direction.dot(radial) <= kMinSine || hi_direction.dot(radial) <= kMinSine) return false;
     }
-  } else if (lo_direction.dot(from.inward) <= kMinSine || hi_direction.dot(from.inward) <= kMinSine) {
-    return std::nullopt;
+    return true;
   }
+  return lo_direction.dot(from.inward) > kMinSine && hi_direction.dot(from.inward) > kMinSine;
+}
 
-  // The second ray only when the first lands on a primitive it could share (most unsafe
-  // actions toward an occluded target end here, at one ray instead of two).
-  const auto hit_p = rays.shoot(from.q, lo_direction);
-  if (!hit_p) return std::nullopt;
-  const int face = cs.primitive_id(hit_p->primitive);
-  if (face == from.face) return std::nullopt;
-  const auto hit_q = rays.shoot(from.p, hi_direction);
-  if (!hit_q || !(hit_p->primitive == hit_q->primitive)) return std::nullopt;
-
-  const Vec2 p2 = hit_p->point;
-  const Vec2 q2 = hit_q->point;
+// The checks after both rays hit primitive `face` at p2 (from q, lo_direction) and q2
+// (from p, hi_direction): order along it, the start points on its inner side, a convex
+// quadrilateral and, when `clear` is asked for, nothing of dC inside it.
+std::optional<Transition> landing_if_safe(const RayShooter& rays, const StateSegment& from, const Vec2& lo_direction,
+                                          const Vec2& hi_direction, int face, const Vec2& p2, const Vec2& q2,
+                                          bool clear) {
+  const ConfigurationSpace& cs = rays.cspace();
   const double tol = cs.tolerance();
-  if (hit_p->primitive.is_face()) {
+  if (!cs.is_arc(face)) {
     const Face& g = cs.faces()[static_cast<std::size_t>(face)];
     const Vec2 gdir = g.unit();
     // Ordering along the landing face (p' first) and both start points on its inner side.
@@ -179,8 +180,76 @@ std::optional<Transition> next_possible_states(const RayShooter& rays, const Sta
     if (cross(b - a, c - b) < -tol * std::max(1.0, (b - a).norm() + (c - b).norm()))
       return std::nullopt;
   }
-  if (!region_is_clear(rays, quad.data(), 4, tol, from.face, face)) return std::nullopt;
+  if (clear && !region_is_clear(rays, quad.data(), 4, tol, from.face, face)) return std::nullopt;
   return Transition{p2, q2, face};
+}
+
+// Where the ray origin + t d first meets the line of face g from C's side, by the shooter's
+// own arithmetic (RayShooter::shoot, so the same point to the bit); nullopt when it leaves
+// through no point of g at least `end_margin` (a share of g's length) from g's ends.
+std::optional<Vec2> face_hit(const Face& g, const Vec2& origin, const Vec2& d, double tol, double end_margin) {
+  const Vec2 e = g.b - g.a;
+  const double denom = cross(d, e);
+  if (!(denom > 0.0)) return std::nullopt;
+  const Vec2 w = g.a - origin;
+  double t = cross(w, e) / denom;
+  const double s = cross(w, d) / denom;
+  if (t < -tol || s < end_margin || s > 1.0 - end_margin) return std::nullopt;
+  t = std::max(t, 0.0);
+  return origin + t * d;
+}
+
+}  // namespace
+
+std::optional<Transition> next_possible_states(const RayShooter& rays, const StateSegment& from,
+                                               double u, double theta_max) {
+  const ConfigurationSpace& cs = rays.cspace();
+  const Vec2 lo_direction = direction(u - theta_max);
+  const Vec2 hi_direction = direction(u + theta_max);
+  if (!points_into_c(cs, from, lo_direction, hi_direction)) return std::nullopt;
+  // The second ray only when the first lands on a primitive it could share (most unsafe
+  // actions toward an occluded target end here, at one ray instead of two).
+  const auto hit_p = rays.shoot(from.q, lo_direction);
+  if (!hit_p) return std::nullopt;
+  const int face = cs.primitive_id(hit_p->primitive);
+  if (face == from.face) return std::nullopt;
+  const auto hit_q = rays.shoot(from.p, hi_direction);
+  if (!hit_q || !(hit_p->primitive == hit_q->primitive)) return std::nullopt;
+  return landing_if_safe(rays, from, lo_direction, hi_direction, face, hit_p->point, hit_q->point, true);
+}
+
+SafeActionsFrom::SafeActionsFrom(const RayShooter& rays, const StateSegment& from, double theta_max)
+    : rays_(&rays), from_(from), theta_max_(theta_max), base_(angle_of(from.inward)) {}
+
+std::optional<Transition> SafeActionsFrom::operator()(double u) {
+  const ConfigurationSpace& cs = rays_->cspace();
+  const double rel = wrap_angle(u - base_);
+  // The known safe actions next to rel on either side: when both land on one face and
+  // their heading ranges leave no gap between them, every execution of u is one of theirs
+  // (so u is safe, and lands on that face between its extremal rays: no ray is shot).
+  // Any known action between two such lands on that face too, so the nearest two suffice.
+  const auto right = std::lower_bound(known_.begin(), known_.end(), rel, [](const Known& k, double r) { return k.rel < r; });
+  if (right != known_.end() && right != known_.begin()) {
+    const Known& hi = *right;
+    const Known& lo = *(right - 1);
+    if (lo.face == hi.face && hi.rel - lo.rel <= kBracketShare * 2.0 * theta_max_) {
+      const Vec2 lo_direction = direction(u - theta_max_);
+      const Vec2 hi_direction = direction(u + theta_max_);
+      if (!points_into_c(cs, from_, lo_direction, hi_direction)) return ++bracketed_, std::nullopt;
+      const Face& g = cs.faces()[static_cast<std::size_t>(lo.face)];
+      const double tol = cs.tolerance();
+      const auto p2 = face_hit(g, from_.q, lo_direction, tol, kEndMargin);
+      const auto q2 = face_hit(g, from_.p, hi_direction, tol, kEndMargin);
+      if (p2 && q2) {
+        ++bracketed_;
+        return landing_if_safe(*rays_, from_, lo_direction, hi_direction, lo.face, *p2, *q2, false);
+      }
+    }
+  }
+  ++tested_;
+  auto t = next_possible_states(*rays_, from_, u, theta_max_);
+  if (t && !cs.is_arc(t->face)) known_.insert(right, Known{t->face, rel});
+  return t;
 }
 
 }  // namespace surecover

@@ -7,7 +7,9 @@
 
 #include "planner/cspace/ray_shooter.h"
 
+#include <cstddef>
 #include <optional>
+#include <vector>
 
 namespace surecover {
 
@@ -51,6 +53,37 @@ struct Transition {
 // ones and, coming from the quadrilateral, crosses the sub-arc first.
 std::optional<Transition> next_possible_states(const RayShooter& rays, const StateSegment& from,
                                                double u, double theta_max);
+
+// The safe actions from one source segment, asked one heading at a time: the same answers
+// as next_possible_states, to the bit, with fewer rays (a landing within a millionth of a
+// face's length of its ends is shot: a shot may report the primitive meeting it there).
+// Two known safe actions u1 < u2 landing on one face g
+// with u2 - u1 < 2 theta_max bracket every heading u between them: each execution of u
+// (a start in the segment, a heading in [u - theta_max, u + theta_max]) is an execution of
+// u1 or of u2, so it is safe and lands on g, and its landing is where the extremal rays
+// meet g's line. Then no ray is shot and no region tested. Ask the headings of a fan in an
+// order that brackets most of them (every third first, then those between). Not thread-safe.
+class SafeActionsFrom {
+ public:
+  SafeActionsFrom(const RayShooter& rays, const StateSegment& from, double theta_max);
+  // As next_possible_states(rays, from, u, theta_max); u in radians.
+  std::optional<Transition> operator()(double u);
+  std::size_t tested() const { return tested_; }        // answered by next_possible_states
+  std::size_t bracketed() const { return bracketed_; }  // answered without a ray
+
+ private:
+  struct Known {
+    int face;    // the face landed on
+    double rel;  // heading relative to from.inward, radians in (-pi/2, pi/2)
+  };
+  const RayShooter* rays_;
+  StateSegment from_;
+  double theta_max_;
+  double base_;               // angle of from.inward
+  std::vector<Known> known_;  // safe actions landing on faces, by rel
+  std::size_t tested_ = 0;
+  std::size_t bracketed_ = 0;
+};
 
 // True when the convex polygon `corners` (counter-clockwise, 3 or 4 points) shrunk by
 // `margin` metres meets no primitive of dC other than the primitives `skip_a` and `skip_b`

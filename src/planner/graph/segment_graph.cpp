@@ -123,6 +123,7 @@ std::vector<Edge> SegmentGraph::edges_to(const RayShooter& rays, const StateSegm
     // test at each: headings up to 1.9 theta_max apart asked first, so that two safe ones
     // bracket those between (SafeActionsFrom); the edges in the targets' order.
     tests.clear();
+    actions.forget();
     for (const std::size_t j : on_face) {
       const Node& target = nodes_[j];
       // On an arc the target is the chord: rays that cross it between the sub-arc's ends

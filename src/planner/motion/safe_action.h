@@ -68,6 +68,9 @@ class SafeActionsFrom {
   SafeActionsFrom(const RayShooter& rays, const StateSegment& from, double theta_max);
   // As next_possible_states(rays, from, u, theta_max); u in radians.
   std::optional<Transition> operator()(double u);
+  // Forgets the safe actions known so far (the next ones bracket only among themselves):
+  // for headings grouped by target face, whose groups rarely bracket each other.
+  void forget() { known_.clear(); }
   std::size_t tested() const { return tested_; }        // answered by next_possible_states
   std::size_t bracketed() const { return bracketed_; }  // answered without a ray
 

@@ -46,7 +46,22 @@ std::optional<std::pair<double, double>> StadiumRows::row(double y) const {
 
 StepRegion::StepRegion(const Vec2& p_, const Vec2& q_, const Vec2& p2_, const Vec2& q2_, double rho_)
     : p(p_), q(q_), p2(p2_), q2(q2_), rho(rho_),
-      stadia_{{p_, q2_, rho_}, {q_, p2_, rho_}, {p_, p2_, rho_}, {q_, q2_, rho_}} {}
+      stadia_{{p_, q2_, rho_}, {q_, p2_, rho_}, {p_, p2_, rho_}, {q_, q2_, rho_}} {
+  const std::pair<Vec2, Vec2> ends[4] = {{p, q2}, {q, p2}, {p, p2}, {q, q2}};
+  for (int i = 0; i < 4; ++i) {
+    const auto& [a, b] = ends[i];
+    Axis& axis = axes_[i];
+    axis.a = a;
+    const double dy = b.y() - a.y();
+    axis.horizontal = dy == 0.0;
+    axis.k = axis.horizontal ? 0.0 : (b.x() - a.x()) / dy;
+    axis.reach = rho * std::sqrt(1.0 + axis.k * axis.k);
+    axis.y_lo = std::min(a.y(), b.y());
+    axis.y_hi = std::max(a.y(), b.y());
+    axis.x_lo = std::min(a.x(), b.x());
+    axis.x_hi = std::max(a.x(), b.x());
+  }
+}
 
 bool StepRegion::contains(const Vec2& x) const {
   return distance_to_segment(x, p, q2) <= rho && distance_to_segment(x, q, p2) <= rho &&
@@ -69,25 +84,25 @@ std::optional<std::pair<double, double>> StepRegion::row(double y) const {
 std::optional<std::pair<double, double>> StepRegion::band_extent(double y_lo, double y_hi) const {
   double lo = -INFINITY;
   double hi = INFINITY;
-  for (const auto& [a, b] : {std::pair{p, q2}, std::pair{q, p2}, std::pair{p, p2}, std::pair{q, q2}}) {
-    const double dy = b.y() - a.y();
+  for (const Axis& axis : axes_) {
+    const Vec2& a = axis.a;
     double left = 0.0, right = 0.0;
-    if (dy == 0.0) {  // a horizontal axis: disks of radius <= rho around it
+    if (axis.horizontal) {  // a horizontal axis: disks of radius <= rho around it
       if (a.y() < y_lo - rho || a.y() > y_hi + rho) return std::nullopt;
-      left = std::min(a.x(), b.x()) - rho;
-      right = std::max(a.x(), b.x()) + rho;
+      left = axis.x_lo - rho;
+      right = axis.x_hi + rho;
     } else {
       // The axis as x = X(y), its part within rho of the band: [ya, yb].
-      const double k = (b.x() - a.x()) / dy;
+      const double k = axis.k;
       const auto X = [&](double y) { return a.x() + (y - a.y()) * k; };
-      const double ya = std::max(std::min(a.y(), b.y()), y_lo - rho);
-      const double yb = std::min(std::max(a.y(), b.y()), y_hi + rho);
+      const double ya = std::max(axis.y_lo, y_lo - rho);
+      const double yb = std::min(axis.y_hi, y_hi + rho);
       if (ya > yb) return std::nullopt;
       // A point of the axis at height y in the band reaches rho either way; one at
       // distance s above (below) the band reaches sqrt(rho^2 - s^2) into it, and over s the
       // farthest reach of X +- that is X(band edge) +- rho sqrt(1 + k^2) when the axis
       // leans that way (else the nearest such point, bounded by +- rho).
-      const double g = rho * std::sqrt(1.0 + k * k);
+      const double g = axis.reach;
       left = INFINITY;
       right = -INFINITY;
       const double c0 = std::max(ya, y_lo), c1 = std::min(yb, y_hi);

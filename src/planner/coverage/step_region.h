@@ -59,7 +59,17 @@ class StepRegion {
   const double rho;
 
  private:
+  // A corner segment's axis as band_extent needs it, worked out once per region.
+  struct Axis {
+    Vec2 a;                // one end (the other is b)
+    bool horizontal;       // b.y == a.y
+    double k;              // dx / dy (not horizontal)
+    double reach;          // rho sqrt(1 + k^2): the stadium's half width along a row
+    double y_lo, y_hi;     // the axis's extent in y
+    double x_lo, x_hi;     // ... and in x
+  };
   StadiumRows stadia_[4];
+  Axis axes_[4];
 };
 
 }  // namespace surecover

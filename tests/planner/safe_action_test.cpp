@@ -255,7 +255,7 @@ TEST(SafeActionsFrom, AnswersAsNextPossibleStatesToTheBitWithFewerShots) {
 TEST(SafeActionsFrom, BracketedLandingsHoldEveryExecution) {
   const World w(cluttered_room());
   const double theta = 1.5 * kDeg;
-  std::size_t checked = 0;
+  std::size_t checked = 0, on_arcs = 0;
   for (const StateSegment& from : sources_of(w)) {
     SafeActionsFrom actions(w.rays, from, theta);
     std::vector<double> fan;
@@ -271,15 +271,21 @@ TEST(SafeActionsFrom, BracketedLandingsHoldEveryExecution) {
           const auto hit = w.rays.shoot(x, u + theta * (0.25 * k - 1.0));
           ASSERT_TRUE(hit);
           ASSERT_EQ(w.cs.primitive_id(hit->primitive), t->face);
-          const Face& g = w.cs.faces()[static_cast<std::size_t>(t->face)];
-          const double s = g.unit().dot(hit->point - g.a);
-          EXPECT_GE(s, g.unit().dot(t->p - g.a) - 1e-9);
-          EXPECT_LE(s, g.unit().dot(t->q - g.a) + 1e-9);
+          // Where along the face or arc (metres from its start) the hit and the landing lie.
+          const auto along = [&](const Vec2& x) {
+            if (w.cs.is_arc(t->face)) return w.cs.arc_of(t->face).arc_length_of(x);
+            const Face& g = w.cs.faces()[static_cast<std::size_t>(t->face)];
+            return g.unit().dot(x - g.a);
+          };
+          EXPECT_GE(along(hit->point), along(t->p) - 1e-9);
+          EXPECT_LE(along(hit->point), along(t->q) + 1e-9);
           ++checked;
+          if (w.cs.is_arc(t->face)) ++on_arcs;
         }
     }
   }
   EXPECT_GT(checked, 0u);
+  EXPECT_GT(on_arcs, 0u);  // landings on the arcs of the room's convex corners are bracketed too
 }
 
 TEST(SafeActionsFrom, SafeHeadingsFarApartDoNotBracketAnOccluderBetweenThem) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <vector>
 
@@ -199,6 +200,24 @@ std::optional<Vec2> face_hit(const Face& g, const Vec2& origin, const Vec2& d, d
   return origin + t * d;
 }
 
+// The same for the arc: where the ray first enters its circle on the arc (RayShooter::shoot's
+// arithmetic for an arc), at least `end_margin` of its sweep from either end.
+std::optional<Vec2> arc_hit(const Arc& arc, const Vec2& origin, const Vec2& d, double tol, double end_margin) {
+  const Vec2 f = origin - arc.centre;
+  const double b = f.dot(d);
+  const double c = f.squaredNorm() - arc.radius * arc.radius;
+  const double disc = b * b - c;
+  if (disc < 0.0) return std::nullopt;
+  double t = -b - std::sqrt(disc);
+  if (t < -tol || !(b < 0.0)) return std::nullopt;
+  t = std::max(t, 0.0);
+  const Vec2 x = origin + t * d;
+  double along = std::fmod(arc.start - angle_of(x - arc.centre), 2.0 * std::numbers::pi);
+  if (along < 0.0) along += 2.0 * std::numbers::pi;
+  if (along < end_margin * arc.sweep || along > (1.0 - end_margin) * arc.sweep) return std::nullopt;
+  return x;
+}
+
 }  // namespace
 
 std::optional<Transition> next_possible_states(const RayShooter& rays, const StateSegment& from,
@@ -224,10 +243,10 @@ SafeActionsFrom::SafeActionsFrom(const RayShooter& rays, const StateSegment& fro
 std::optional<Transition> SafeActionsFrom::operator()(double u) {
   const ConfigurationSpace& cs = rays_->cspace();
   const double rel = wrap_angle(u - base_);
-  // The known safe actions next to rel on either side: when both land on one face and
+  // The known safe actions next to rel on either side: when both land on one primitive and
   // their heading ranges leave no gap between them, every execution of u is one of theirs
-  // (so u is safe, and lands on that face between its extremal rays: no ray is shot).
-  // Any known action between two such lands on that face too, so the nearest two suffice.
+  // (so u is safe, and lands on that primitive between its extremal rays: no ray is shot).
+  // Any known action between two such lands there too, so the nearest two suffice.
   const auto right = std::lower_bound(known_.begin(), known_.end(), rel, [](const Known& k, double r) { return k.rel < r; });
   if (right != known_.end() && right != known_.begin()) {
     const Known& hi = *right;
@@ -236,10 +255,17 @@ std::optional<Transition> SafeActionsFrom::operator()(double u) {
       const Vec2 lo_direction = direction(u - theta_max_);
       const Vec2 hi_direction = direction(u + theta_max_);
       if (!points_into_c(cs, from_, lo_direction, hi_direction)) return ++bracketed_, std::nullopt;
-      const Face& g = cs.faces()[static_cast<std::size_t>(lo.face)];
       const double tol = cs.tolerance();
-      const auto p2 = face_hit(g, from_.q, lo_direction, tol, kEndMargin);
-      const auto q2 = face_hit(g, from_.p, hi_direction, tol, kEndMargin);
+      std::optional<Vec2> p2, q2;
+      if (cs.is_arc(lo.face)) {
+        const Arc& arc = cs.arc_of(lo.face);
+        p2 = arc_hit(arc, from_.q, lo_direction, tol, kEndMargin);
+        q2 = arc_hit(arc, from_.p, hi_direction, tol, kEndMargin);
+      } else {
+        const Face& g = cs.faces()[static_cast<std::size_t>(lo.face)];
+        p2 = face_hit(g, from_.q, lo_direction, tol, kEndMargin);
+        q2 = face_hit(g, from_.p, hi_direction, tol, kEndMargin);
+      }
       if (p2 && q2) {
         ++bracketed_;
         return landing_if_safe(*rays_, from_, lo_direction, hi_direction, lo.face, *p2, *q2, false);
@@ -248,7 +274,7 @@ std::optional<Transition> SafeActionsFrom::operator()(double u) {
   }
   ++tested_;
   auto t = next_possible_states(*rays_, from_, u, theta_max_);
-  if (t && !cs.is_arc(t->face)) known_.insert(right, Known{t->face, rel});
+  if (t) known_.insert(right, Known{t->face, rel});
   return t;
 }
 

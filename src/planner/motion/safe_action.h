@@ -56,12 +56,13 @@ std::optional<Transition> next_possible_states(const RayShooter& rays, const Sta
 
 // The safe actions from one source segment, asked one heading at a time: the same answers
 // as next_possible_states, to the bit, with fewer rays (a landing within a millionth of a
-// face's length of its ends is shot: a shot may report the primitive meeting it there).
-// Two known safe actions u1 < u2 landing on one face g
-// with u2 - u1 < 2 theta_max bracket every heading u between them: each execution of u
-// (a start in the segment, a heading in [u - theta_max, u + theta_max]) is an execution of
-// u1 or of u2, so it is safe and lands on g, and its landing is where the extremal rays
-// meet g's line. Then no ray is shot and no region tested. Ask the headings of a fan in an
+// primitive's length of its ends is shot: a shot may report the primitive meeting it there).
+// Two known safe actions u1 < u2 landing on one face or arc g of dC with u2 - u1 <
+// 2 theta_max bracket every heading u between them: each execution of u (a start in the
+// segment, a heading in [u - theta_max, u + theta_max]) is an execution of u1 or of u2, so
+// it is safe and lands on g, between where the extremal rays meet g (on an arc too: the
+// hits move monotonically with the start and the heading, next_possible_states above).
+// Then no ray is shot and no region tested. Ask the headings of a fan in an
 // order that brackets most of them (every third first, then those between). Not thread-safe.
 class SafeActionsFrom {
  public:
@@ -76,14 +77,14 @@ class SafeActionsFrom {
 
  private:
   struct Known {
-    int face;    // the face landed on
+    int face;    // the primitive landed on (a face or an arc)
     double rel;  // heading relative to from.inward, radians in (-pi/2, pi/2)
   };
   const RayShooter* rays_;
   StateSegment from_;
   double theta_max_;
   double base_;               // angle of from.inward
-  std::vector<Known> known_;  // safe actions landing on faces, by rel
+  std::vector<Known> known_;  // safe actions, by rel
   std::size_t tested_ = 0;
   std::size_t bracketed_ = 0;
 };

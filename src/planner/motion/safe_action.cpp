@@ -73,8 +73,8 @@ constexpr double kMinSine = 1e-9;
 // Two safe actions bracket another only when their headings are less than 2 theta_max
 // apart by this share (rounding of headings never opens a gap between their ranges).
 constexpr double kBracketShare = 1.0 - 1e-9;
-// A bracketed landing's rays must meet the face at least this share of its length from its
-// ends: there another primitive meets it, which a shot might report instead.
+// A bracketed landing's rays must meet the face (or arc) at least this share of its length
+// from its ends: there another primitive meets it, which a shot might report instead.
 constexpr double kEndMargin = 1e-6;
 
 bool arc_meets(const HalfPlanes& planes, const Arc& arc) {

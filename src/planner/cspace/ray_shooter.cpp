@@ -58,6 +58,34 @@ std::size_t slot_of(int code, std::size_t faces) {
   return code >= 0 ? static_cast<std::size_t>(code) : faces + static_cast<std::size_t>(-code - 1);
 }
 
+// Distance t along origin + t d (d unit) at which the ray leaves C through face f, with f's
+// parameter s (0 at f.a, 1 at f.b) in [s_lo, s_hi]; nullopt when it does not (only outward
+// crossings count: moving against the face's inward normal). t >= -tol, not clamped.
+std::optional<double> face_exit(const Face& f, const Vec2& origin, const Vec2& d, double tol, double s_lo, double s_hi) {
+  const Vec2 e = f.b - f.a;
+  const double denom = cross(d, e);  // = -dot(d, left_normal(e))
+  if (!(denom > 0.0)) return std::nullopt;
+  const Vec2 w = f.a - origin;
+  const double t = cross(w, e) / denom;
+  const double s = cross(w, d) / denom;
+  if (t < -tol || s < s_lo || s > s_hi) return std::nullopt;
+  return t;
+}
+
+// Distance t at which the ray enters the circle of arc a (entering the disk around the
+// reflex vertex is leaving C), moving towards its centre; nullopt when it does not.
+// Whether the entry lies on the arc is left to the caller. t >= -tol, not clamped.
+std::optional<double> arc_entry(const Arc& a, const Vec2& origin, const Vec2& d, double tol) {
+  const Vec2 f = origin - a.centre;
+  const double b = f.dot(d);
+  const double c = f.squaredNorm() - a.radius * a.radius;
+  const double disc = b * b - c;
+  if (disc < 0.0) return std::nullopt;
+  const double t = -b - std::sqrt(disc);  // entry point
+  if (t < -tol || !(b < 0.0)) return std::nullopt;
+  return t;
+}
+
 // Does the segment [a, a + len * d] (d unit) meet the closed box? Slab test.
 bool segment_meets_box(const Vec2& a, const Vec2& d, double len, const bgx::Box& box) {
   double t0 = 0.0, t1 = len;
@@ -190,25 +218,15 @@ std::optional<RayHit> RayShooter::shoot(const Vec2& origin, const Vec2& d) const
     const PrimitiveRef ref = decode(code);
     double t = 0.0;
     if (ref.is_face()) {
-      const Face& f = cspace_->faces()[static_cast<std::size_t>(ref.index)];
-      const Vec2 e = f.b - f.a;
-      // Only outward crossings count: moving against the face's inward normal.
-      const double denom = cross(d, e);  // = -dot(d, left_normal(e))
-      if (!(denom > 0.0)) return;
-      const Vec2 w = f.a - origin;
-      t = cross(w, e) / denom;
-      const double s = cross(w, d) / denom;
-      if (t < -tol || s < -param_slack || s > 1.0 + param_slack) return;
+      const auto exit = face_exit(cspace_->faces()[static_cast<std::size_t>(ref.index)], origin, d, tol, -param_slack,
+                                  1.0 + param_slack);
+      if (!exit) return;
+      t = *exit;
     } else {
       const Arc& a = cspace_->arcs()[static_cast<std::size_t>(ref.index)];
-      // Entering the disk around the reflex vertex is leaving C.
-      const Vec2 f = origin - a.centre;
-      const double b = f.dot(d);
-      const double c = f.squaredNorm() - a.radius * a.radius;
-      const double disc = b * b - c;
-      if (disc < 0.0) return;
-      t = -b - std::sqrt(disc);             // entry point
-      if (t < -tol || !(b < 0.0)) return;   // must be moving towards the centre
+      const auto entry = arc_entry(a, origin, d, tol);
+      if (!entry) return;
+      t = *entry;
       if (std::max(t, 0.0) > least + tie) return;  // cannot be chosen: skip the angle test
       const Vec2 p = origin + std::max(t, 0.0) * d;
       if (!a.contains_angle(angle_of(p - a.centre), param_slack)) return;
@@ -281,6 +299,28 @@ std::optional<RayHit> RayShooter::shoot(const Vec2& origin, const Vec2& d) const
       best = RayHit{origin + t * d, t, ref};
   }
   return best;
+}
+
+std::optional<Vec2> RayShooter::crossing(int primitive, const Vec2& origin, const Vec2& d, double end_margin) const {
+  const double tol = cspace_->tolerance();
+  double t = 0.0;
+  if (!cspace_->is_arc(primitive)) {
+    const auto exit = face_exit(cspace_->faces()[static_cast<std::size_t>(primitive)], origin, d, tol, end_margin,
+                                1.0 - end_margin);
+    if (!exit) return std::nullopt;
+    t = *exit;
+  } else {
+    const Arc& a = cspace_->arc_of(primitive);
+    const auto entry = arc_entry(a, origin, d, tol);
+    if (!entry) return std::nullopt;
+    t = *entry;
+    // Within the arc, end_margin of its sweep from either end.
+    double along = std::fmod(a.start - angle_of(origin + std::max(t, 0.0) * d - a.centre), 2.0 * std::numbers::pi);
+    if (along < 0.0) along += 2.0 * std::numbers::pi;
+    if (along < end_margin * a.sweep || along > (1.0 - end_margin) * a.sweep) return std::nullopt;
+  }
+  t = std::max(t, 0.0);
+  return origin + t * d;  // as shoot's hit point
 }
 
 void RayShooter::primitives_near(const Vec2& lo, const Vec2& hi,

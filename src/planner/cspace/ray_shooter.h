@@ -32,6 +32,13 @@ class RayShooter {
   // The same along `unit` (= direction(angle), unit length), for a caller that has it.
   std::optional<RayHit> shoot(const Vec2& origin, const Vec2& unit) const;
 
+  // Where the ray origin + t * unit leaves C through `primitive` (a primitive id,
+  // ConfigurationSpace::primitive_id), by shoot's own arithmetic: the same point to the bit
+  // as shoot's hit when shoot reports that primitive. Only hits at least `end_margin` (a
+  // share of its length or sweep) from its ends count; every other primitive is ignored, so
+  // the caller must know that nothing lies in between. nullopt when it misses there.
+  std::optional<Vec2> crossing(int primitive, const Vec2& origin, const Vec2& unit, double end_margin) const;
+
   // Indices of primitives whose bounding boxes meet the axis-aligned box [lo, hi].
   void primitives_near(const Vec2& lo, const Vec2& hi, std::vector<PrimitiveRef>& out) const;
 

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <vector>
 
@@ -66,8 +65,6 @@ bool segment_meets(const HalfPlanes& planes, const Vec2& a, const Vec2& b) {
   return true;
 }
 
-// Does the arc meet the intersection of the half-planes (a convex polygon)? Either an end
-// point is inside, or the arc crosses one of the polygon's sides.
 constexpr double kMinSine = 1e-9;
 
 // Two safe actions bracket another only when their headings are less than 2 theta_max
@@ -77,6 +74,8 @@ constexpr double kBracketShare = 1.0 - 1e-9;
 // from its ends: there another primitive meets it, which a shot might report instead.
 constexpr double kEndMargin = 1e-6;
 
+// Does the arc meet the intersection of the half-planes (a convex polygon)? Either an end
+// point is inside, or the arc crosses one of the polygon's sides.
 bool arc_meets(const HalfPlanes& planes, const Arc& arc) {
   if (inside(planes, arc.first()) || inside(planes, arc.last())) return true;
   // Intersect the circle with each boundary line, keep points inside all other planes.
@@ -185,39 +184,6 @@ std::optional<Transition> landing_if_safe(const RayShooter& rays, const StateSeg
   return Transition{p2, q2, face};
 }
 
-// Where the ray origin + t d first meets the line of face g from C's side, by the shooter's
-// own arithmetic (RayShooter::shoot, so the same point to the bit); nullopt when it leaves
-// through no point of g at least `end_margin` (a share of g's length) from g's ends.
-std::optional<Vec2> face_hit(const Face& g, const Vec2& origin, const Vec2& d, double tol, double end_margin) {
-  const Vec2 e = g.b - g.a;
-  const double denom = cross(d, e);
-  if (!(denom > 0.0)) return std::nullopt;
-  const Vec2 w = g.a - origin;
-  double t = cross(w, e) / denom;
-  const double s = cross(w, d) / denom;
-  if (t < -tol || s < end_margin || s > 1.0 - end_margin) return std::nullopt;
-  t = std::max(t, 0.0);
-  return origin + t * d;
-}
-
-// The same for the arc: where the ray first enters its circle on the arc (RayShooter::shoot's
-// arithmetic for an arc), at least `end_margin` of its sweep from either end.
-std::optional<Vec2> arc_hit(const Arc& arc, const Vec2& origin, const Vec2& d, double tol, double end_margin) {
-  const Vec2 f = origin - arc.centre;
-  const double b = f.dot(d);
-  const double c = f.squaredNorm() - arc.radius * arc.radius;
-  const double disc = b * b - c;
-  if (disc < 0.0) return std::nullopt;
-  double t = -b - std::sqrt(disc);
-  if (t < -tol || !(b < 0.0)) return std::nullopt;
-  t = std::max(t, 0.0);
-  const Vec2 x = origin + t * d;
-  double along = std::fmod(arc.start - angle_of(x - arc.centre), 2.0 * std::numbers::pi);
-  if (along < 0.0) along += 2.0 * std::numbers::pi;
-  if (along < end_margin * arc.sweep || along > (1.0 - end_margin) * arc.sweep) return std::nullopt;
-  return x;
-}
-
 }  // namespace
 
 std::optional<Transition> next_possible_states(const RayShooter& rays, const StateSegment& from,
@@ -255,17 +221,8 @@ std::optional<Transition> SafeActionsFrom::operator()(double u) {
       const Vec2 lo_direction = direction(u - theta_max_);
       const Vec2 hi_direction = direction(u + theta_max_);
       if (!points_into_c(cs, from_, lo_direction, hi_direction)) return ++bracketed_, std::nullopt;
-      const double tol = cs.tolerance();
-      std::optional<Vec2> p2, q2;
-      if (cs.is_arc(lo.face)) {
-        const Arc& arc = cs.arc_of(lo.face);
-        p2 = arc_hit(arc, from_.q, lo_direction, tol, kEndMargin);
-        q2 = arc_hit(arc, from_.p, hi_direction, tol, kEndMargin);
-      } else {
-        const Face& g = cs.faces()[static_cast<std::size_t>(lo.face)];
-        p2 = face_hit(g, from_.q, lo_direction, tol, kEndMargin);
-        q2 = face_hit(g, from_.p, hi_direction, tol, kEndMargin);
-      }
+      const auto p2 = rays_->crossing(lo.face, from_.q, lo_direction, kEndMargin);
+      const auto q2 = rays_->crossing(lo.face, from_.p, hi_direction, kEndMargin);
       if (p2 && q2) {
         ++bracketed_;
         return landing_if_safe(*rays_, from_, lo_direction, hi_direction, lo.face, *p2, *q2, false);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -224,29 +225,43 @@ std::vector<StateSegment> sources_of(const World& w) {
   return sources;
 }
 
+// Asks every source of `w` its landing fan through one SafeActionsFrom each, in the graph's
+// order; fn(from, u, answer, bracketed: answered without a ray). Returns the headings asked
+// and, in `bracketed`, how many were answered without a ray.
+template <typename Fn>
+std::size_t ask_fans(const World& w, double theta, std::size_t* bracketed, Fn&& fn) {
+  std::size_t asked = 0;
+  for (const StateSegment& from : sources_of(w)) {
+    SafeActionsFrom actions(w.rays, from, theta);
+    std::vector<double> fan;
+    for (const double rel : fan_order(theta, &fan)) {
+      const double u = angle_of(from.inward) + rel;
+      const std::size_t before = actions.bracketed();
+      const auto answer = actions(u);
+      fn(from, u, answer, actions.bracketed() > before);
+    }
+    EXPECT_EQ(actions.tested() + actions.bracketed(), fan.size());
+    asked += fan.size();
+    *bracketed += actions.bracketed();
+  }
+  return asked;
+}
+
 TEST(SafeActionsFrom, AnswersAsNextPossibleStatesToTheBitWithFewerShots) {
   const World w(cluttered_room());
   for (const double theta : {0.5 * kDeg, 2 * kDeg}) {
-    std::size_t asked = 0, bracketed = 0;
-    for (const StateSegment& from : sources_of(w)) {
-      SafeActionsFrom actions(w.rays, from, theta);
-      std::vector<double> fan;
-      for (const double rel : fan_order(theta, &fan)) {
-        const double u = angle_of(from.inward) + rel;
-        const auto got = actions(u);
-        const auto want = next_possible_states(w.rays, from, u, theta);
-        ASSERT_EQ(got.has_value(), want.has_value()) << "face " << from.face << " heading " << u;
-        if (!want) continue;
-        EXPECT_EQ(got->face, want->face);
-        EXPECT_EQ(got->p.x(), want->p.x());
-        EXPECT_EQ(got->p.y(), want->p.y());
-        EXPECT_EQ(got->q.x(), want->q.x());
-        EXPECT_EQ(got->q.y(), want->q.y());
-      }
-      asked += fan.size();
-      bracketed += actions.bracketed();
-      EXPECT_EQ(actions.tested() + actions.bracketed(), fan.size());
-    }
+    std::size_t bracketed = 0;
+    const std::size_t asked = ask_fans(w, theta, &bracketed, [&](const StateSegment& from, double u,
+                                                                 const std::optional<Transition>& got, bool) {
+      const auto want = next_possible_states(w.rays, from, u, theta);
+      ASSERT_EQ(got.has_value(), want.has_value()) << "face " << from.face << " heading " << u;
+      if (!want) return;
+      EXPECT_EQ(got->face, want->face);
+      EXPECT_EQ(got->p.x(), want->p.x());
+      EXPECT_EQ(got->p.y(), want->p.y());
+      EXPECT_EQ(got->q.x(), want->q.x());
+      EXPECT_EQ(got->q.y(), want->q.y());
+    });
     // Most safe headings of a fan land on the same face as their neighbours.
     EXPECT_GT(bracketed, asked / 4) << "theta " << theta;
   }
@@ -255,35 +270,29 @@ TEST(SafeActionsFrom, AnswersAsNextPossibleStatesToTheBitWithFewerShots) {
 TEST(SafeActionsFrom, BracketedLandingsHoldEveryExecution) {
   const World w(cluttered_room());
   const double theta = 1.5 * kDeg;
-  std::size_t checked = 0, on_arcs = 0;
-  for (const StateSegment& from : sources_of(w)) {
-    SafeActionsFrom actions(w.rays, from, theta);
-    std::vector<double> fan;
-    for (const double rel : fan_order(theta, &fan)) {
-      const double u = angle_of(from.inward) + rel;
-      const std::size_t before = actions.bracketed();
-      const auto t = actions(u);
-      if (!t || actions.bracketed() == before) continue;
-      // Executions shot one by one: starts across the segment, headings across the range.
-      for (int i = 0; i <= 8; ++i)
-        for (int k = 0; k <= 8; ++k) {
-          const Vec2 x = from.p + 0.125 * i * (from.q - from.p);
-          const auto hit = w.rays.shoot(x, u + theta * (0.25 * k - 1.0));
-          ASSERT_TRUE(hit);
-          ASSERT_EQ(w.cs.primitive_id(hit->primitive), t->face);
-          // Where along the face or arc (metres from its start) the hit and the landing lie.
-          const auto along = [&](const Vec2& x) {
-            if (w.cs.is_arc(t->face)) return w.cs.arc_of(t->face).arc_length_of(x);
-            const Face& g = w.cs.faces()[static_cast<std::size_t>(t->face)];
-            return g.unit().dot(x - g.a);
-          };
-          EXPECT_GE(along(hit->point), along(t->p) - 1e-9);
-          EXPECT_LE(along(hit->point), along(t->q) + 1e-9);
-          ++checked;
-          if (w.cs.is_arc(t->face)) ++on_arcs;
-        }
-    }
-  }
+  std::size_t checked = 0, on_arcs = 0, bracketed = 0;
+  ask_fans(w, theta, &bracketed, [&](const StateSegment& from, double u, const std::optional<Transition>& t,
+                                     bool without_ray) {
+    if (!t || !without_ray) return;
+    // Executions shot one by one: starts across the segment, headings across the range.
+    for (int i = 0; i <= 8; ++i)
+      for (int k = 0; k <= 8; ++k) {
+        const Vec2 x = from.p + 0.125 * i * (from.q - from.p);
+        const auto hit = w.rays.shoot(x, u + theta * (0.25 * k - 1.0));
+        ASSERT_TRUE(hit);
+        ASSERT_EQ(w.cs.primitive_id(hit->primitive), t->face);
+        // Where along the face or arc (metres from its start) the hit and the landing lie.
+        const auto along = [&](const Vec2& point) {
+          if (w.cs.is_arc(t->face)) return w.cs.arc_of(t->face).arc_length_of(point);
+          const Face& g = w.cs.faces()[static_cast<std::size_t>(t->face)];
+          return g.unit().dot(point - g.a);
+        };
+        EXPECT_GE(along(hit->point), along(t->p) - 1e-9);
+        EXPECT_LE(along(hit->point), along(t->q) + 1e-9);
+        ++checked;
+        if (w.cs.is_arc(t->face)) ++on_arcs;
+      }
+  });
   EXPECT_GT(checked, 0u);
   EXPECT_GT(on_arcs, 0u);  // landings on the arcs of the room's convex corners are bracketed too
 }

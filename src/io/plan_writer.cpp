@@ -90,6 +90,7 @@ json plan_header_json(const std::string& map_name, const Environment& environmen
       {"length_to_99", result.length_to_99},
       {"graph", {{"builder", graph_kind_name(result.graph)},
                  {"nodes", result.nodes}, {"edges", result.edges},
+                 {"nodes_with_edges", result.graph_report.sources},
                  {"layer_nodes", result.graph_report.layer_nodes},
                  {"face_nodes", result.graph_report.face_nodes},
                  {"corner_nodes", result.graph_report.corner_nodes},

@@ -197,6 +197,84 @@ TEST(SegmentGraph, EdgesFromAKnownStartPointAgreeWithTheDefinition) {
   }
 }
 
+TEST(SegmentGraph, AGivenStartBuildsTheOutEdgesOfTheNodesItReachesOnly) {
+  // Three rooms in a column (doors_in_line), and two rooms (tight_side_door), each from its
+  // start, on the Table I graph: the closure is worked out here from the whole graph, by
+  // edges and by nodes holding a reached node (the router's relaxations). Inside it the
+  // out-edges are the whole graph's, bit for bit; outside it there are none; and some
+  // node is left out, so the restriction is exercised. A start on no node (an arc) begins
+  // from the targets of its safe first steps.
+  std::size_t left_out = 0;
+  for (const char* map : {"doors_in_line", "tight_side_door"}) {
+    const io::MapFile file = io::read_map(testing::repo_path(std::string("maps/small/") + map + ".yaml"));
+    const ConfigurationSpace cs = room_cspace(file.environment);
+    const RayShooter rays(cs);
+    const std::vector<Node> nodes = place_layers(cs, table_one_layers());
+    for (const double theta : {1 * kDeg, 3 * kDeg}) {
+      const SegmentGraph whole = SegmentGraph::build(rays, nodes, {theta, 2});
+      std::vector<StateSegment> starts;
+      const Face& first = cs.faces()[static_cast<std::size_t>(whole.nodes().front().face)];
+      starts.push_back({first.a + 0.4 * (first.b - first.a), first.a + 0.4 * (first.b - first.a), first.inward_normal(),
+                        whole.nodes().front().face});
+      const Arc& arc = cs.arcs().front();
+      const Vec2 x = arc.point_at(arc.start - 0.5 * arc.sweep);
+      starts.push_back({x, x, (x - arc.centre).normalized(), -1});
+      for (const StateSegment& start : starts) {
+        GraphOptions options{theta, 2};
+        options.reach_from = start;
+        const SegmentGraph part = SegmentGraph::build(rays, nodes, options);
+        std::vector<int> seeds = nodes_holding(whole.nodes(), cs, start);
+        if (start.face < 0) EXPECT_TRUE(seeds.empty());
+        if (seeds.empty())
+          for (const Edge& e : whole.edges_from(rays, start, -1, theta)) seeds.push_back(e.target);
+        std::vector<char> reached(whole.nodes().size(), 0);
+        std::vector<int> stack;
+        for (const int v : seeds)
+          if (!reached[static_cast<std::size_t>(v)]) reached[static_cast<std::size_t>(v)] = 1, stack.push_back(v);
+        while (!stack.empty()) {
+          const int v = stack.back();
+          stack.pop_back();
+          std::vector<int> next;
+          for (const Edge& e : whole.out_edges(v)) next.push_back(e.target);
+          const Node& n = whole.nodes()[static_cast<std::size_t>(v)];
+          for (std::size_t h = 0; h < whole.nodes().size(); ++h) {
+            const Node& m = whole.nodes()[h];
+            if (m.face == n.face && m.start <= n.start + cs.tolerance() &&
+                m.start + m.length >= n.start + n.length - cs.tolerance())
+              next.push_back(static_cast<int>(h));
+          }
+          for (const int w : next)
+            if (!reached[static_cast<std::size_t>(w)]) reached[static_cast<std::size_t>(w)] = 1, stack.push_back(w);
+        }
+        const std::string what = std::string(map) + " at " + std::to_string(theta / kDeg) + " degrees from (" +
+                                 std::to_string(start.p.x()) + ", " + std::to_string(start.p.y()) + ")";
+        ASSERT_EQ(part.nodes().size(), whole.nodes().size()) << what;
+        std::size_t in_closure = 0;
+        for (std::size_t v = 0; v < whole.nodes().size(); ++v) {
+          const auto got = part.out_edges(static_cast<int>(v));
+          if (!reached[v]) {
+            EXPECT_TRUE(got.empty()) << what << ": node " << v << " is out of reach";
+            ++left_out;
+            continue;
+          }
+          ++in_closure;
+          const auto want = whole.out_edges(static_cast<int>(v));
+          ASSERT_EQ(got.size(), want.size()) << what << ": node " << v;
+          for (std::size_t k = 0; k < got.size(); ++k) {
+            EXPECT_EQ(got[k].target, want[k].target) << what;
+            EXPECT_EQ(got[k].u, want[k].u) << what;
+            EXPECT_EQ(got[k].p, want[k].p) << what;
+            EXPECT_EQ(got[k].q, want[k].q) << what;
+          }
+        }
+        EXPECT_GE(part.sources_built(), in_closure) << what << ": the holders' tolerance is wider than the router's";
+        EXPECT_GT(in_closure, 0u) << what;
+      }
+    }
+  }
+  EXPECT_GT(left_out, 0u) << "no start left a node out: the restriction went untested";
+}
+
 TEST(SegmentGraph, CandidatesByRaysOnTheMazeEqualAllPairs) {
   const Environment env = io::read_map(testing::repo_path("maps/maze.yaml")).environment;
   const ConfigurationSpace cs = room_cspace(env);

@@ -5,6 +5,14 @@
 // between two rooms is passed; a start among components of one node still moves.
 #include "planner/plan/planner.h"
 
+#include "planner/graph/graph_builder.h"
+#include "planner/plan/components.h"
+#include "planner/plan/conditioned_map.h"
+#include "planner/plan/edge_regions.h"
+#include "planner/plan/route_paper.h"
+#include "planner/plan/route_tour.h"
+#include "planner/plan/start_choice.h"
+
 #include "io/map_reader.h"
 #include "planner/geometry/boost_geometry.h"
 #include "support/claimed_plan.h"
@@ -18,6 +26,9 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 namespace surecover {
 namespace {
@@ -224,6 +235,49 @@ TEST(TourRouter, DoorsInLineArePassedByWayOfTheJambsCorner) {
   options.graph.adaptive.arc_segments = false;
   const PlanResult faces_only = plan_coverage(map.environment, options);
   EXPECT_LT(faces_only.coverage_ratio, 0.5);
+}
+
+// A known start: the graph builds out-edges only where a robot starting there can come to
+// be (GraphOptions::reach_from). Both routers then route the same steps, node to node and
+// heading for heading, as over the whole graph; the edges' indices differ, as the left-out
+// nodes' edges are gone. On the Table I graph (quick to build) from the maps' own starts.
+TEST(Routers, AStartsReachAloneGivesTheSamePlanAsTheWholeGraph) {
+  std::size_t left_out = 0;
+  for (const char* name : {"doors_in_line", "tight_side_door"}) {
+    const io::MapFile file = io::read_map(testing::repo_path(std::string("maps/small/") + name + ".yaml"));
+    const ConditionedMap map(file.environment, 0.3);
+    const BoundaryPoint at = locate_on_boundary(map.cspace(), *file.start);
+    for (const double theta_deg : {1.0, 3.0}) {
+      const double theta = theta_deg * kDeg;
+      GraphSettings settings;
+      settings.kind = GraphKind::kPaper;
+      const SegmentGraph whole = build_graph(map.rays(), settings, theta, 2);
+      const SegmentGraph part = build_graph(map.rays(), settings, theta, 2, nullptr, at.state);
+      ASSERT_EQ(part.nodes().size(), whole.nodes().size());
+      left_out += whole.edges().size() - part.edges().size();
+      const auto route = [&](const SegmentGraph& g, RouterKind router) {
+        const GraphComponents components(g);
+        const EdgeRegions regions(g, 0.3);
+        const StartChoice start = choose_start(map, g, components, file.start, theta, 4);
+        const RouteInputs in{map, g, components, regions, start,
+                             [&] { return make_coverage_tracker(file.environment, 1e-4, 0.01); }, theta, 0.01, 2};
+        const Route r = router == RouterKind::kTour ? route_tour(in, RouteSettings{}) : route_paper(in, false);
+        std::vector<std::tuple<int, int, double>> steps;
+        for (const std::size_t e : r.steps) steps.emplace_back(g.edges()[e].source, g.edges()[e].target, g.edges()[e].u);
+        return std::pair{r.start_node, steps};
+      };
+      for (const RouterKind router : {RouterKind::kTour, RouterKind::kPaper}) {
+        const auto [whole_start, whole_steps] = route(whole, router);
+        const auto [part_start, part_steps] = route(part, router);
+        const std::string what = std::string(name) + " at " + std::to_string(theta_deg) + " degrees, " +
+                                 (router == RouterKind::kTour ? "tour" : "Algorithm 1");
+        EXPECT_EQ(part_start, whole_start) << what;
+        EXPECT_EQ(part_steps, whole_steps) << what;
+        if (router == RouterKind::kTour) EXPECT_FALSE(whole_steps.empty()) << what;
+      }
+    }
+  }
+  EXPECT_GT(left_out, 0u) << "every node was within the starts' reach: the restriction went untested";
 }
 
 TEST(TourRouter, AStartWhoseComponentsAreSingleNodesStillMoves) {

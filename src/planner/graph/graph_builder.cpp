@@ -39,7 +39,7 @@ void validate_graph_settings(const GraphSettings& s) {
 }
 
 SegmentGraph build_graph(const RayShooter& rays, const GraphSettings& settings, double theta_max, int threads,
-                         GraphReport* report) {
+                         GraphReport* report, const std::optional<StateSegment>& reach_from) {
   const ConfigurationSpace& cs = rays.cspace();
   GraphReport r;
   std::vector<Node> nodes = place_layers(cs, settings.layers);
@@ -100,8 +100,12 @@ SegmentGraph build_graph(const RayShooter& rays, const GraphSettings& settings, 
     // SegmentGraph::build takes nodes grouped by face.
     std::stable_sort(nodes.begin(), nodes.end(), [](const Node& x, const Node& y) { return x.face < y.face; });
   }
+  GraphOptions final_options = options;
+  final_options.reach_from = reach_from;
+  SegmentGraph graph = SegmentGraph::build(rays, std::move(nodes), final_options);
+  r.sources = graph.sources_built();
   if (report) *report = r;
-  return SegmentGraph::build(rays, std::move(nodes), options);
+  return graph;
 }
 
 }  // namespace surecover

@@ -22,11 +22,15 @@ struct GraphReport {
   std::size_t landing_nodes = 0;
   std::size_t arc_nodes = 0;  // of the landing nodes, those on arcs of dC
   int landing_rounds = 0;  // rounds that added nodes
+  std::size_t sources = 0;  // nodes whose out-edges were built (all, or those a given start reaches)
 };
 
 // The graph for a robot with heading error bound theta_max (radians) on `threads` threads.
-// Deterministic: the same graph whatever the thread count.
+// Deterministic: the same graph whatever the thread count. With `reach_from` (a known start
+// state), only the nodes a robot starting there can reach get out-edges
+// (GraphOptions::reach_from): the same plans from that start, for less work.
 SegmentGraph build_graph(const RayShooter& rays, const GraphSettings& settings, double theta_max,
-                         int threads, GraphReport* report = nullptr);
+                         int threads, GraphReport* report = nullptr,
+                         const std::optional<StateSegment>& reach_from = std::nullopt);
 
 }  // namespace surecover

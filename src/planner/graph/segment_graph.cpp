@@ -10,6 +10,7 @@
 #include <bit>
 #include <limits>
 #include <numbers>
+#include <numeric>
 #include <optional>
 #include <thread>
 
@@ -45,6 +46,19 @@ bool subtends_at_least(const Vec2& x, const Vec2& a, const Vec2& b, double cos_p
 }
 
 }  // namespace
+
+std::vector<int> nodes_holding(const std::vector<Node>& nodes, const ConfigurationSpace& cs, const StateSegment& at) {
+  std::vector<int> out;
+  if (at.face < 0) return out;
+  const Face& face = cs.faces()[static_cast<std::size_t>(at.face)];
+  const double s = face.unit().dot(at.p - face.a);
+  for (std::size_t v = 0; v < nodes.size(); ++v) {
+    const Node& n = nodes[v];
+    if (n.face == at.face && s >= n.start - cs.tolerance() && s <= n.start + n.length + cs.tolerance())
+      out.push_back(static_cast<int>(v));
+  }
+  return out;
+}
 
 std::span<const Edge> SegmentGraph::out_edges(int node) const {
   const auto n = static_cast<std::size_t>(node);
@@ -360,24 +374,78 @@ SegmentGraph SegmentGraph::build(const RayShooter& rays, std::vector<Node> nodes
   if (!by_rays)
     for (std::size_t j = 0; j < n_nodes; ++j) all.push_back(j);
   std::vector<std::vector<Edge>> per_node(n_nodes);
-  std::atomic<std::size_t> next_node{0};
-  const auto worker = [&] {
-    for (std::size_t i = next_node++; i < n_nodes; i = next_node++) {
-      if (i % std::max<std::size_t>(1, options.source_stride) != 0) continue;
-      const StateSegment from = graph.state_of(static_cast<int>(i), cs);
-      const auto id = static_cast<std::int32_t>(i);
-      per_node[i] = by_rays ? graph.edges_to(rays, from, id, options.theta_max,
-                                             graph.reachable_candidates(rays, from, options.theta_max))
-                            : graph.edges_to(rays, from, id, options.theta_max, all);
+  // The out-edges of `sources`, on the threads (each source's alone: any order gives the same).
+  const auto build_sources = [&](const std::vector<std::size_t>& sources) {
+    std::atomic<std::size_t> next{0};
+    const auto worker = [&] {
+      for (std::size_t k = next++; k < sources.size(); k = next++) {
+        const std::size_t i = sources[k];
+        const StateSegment from = graph.state_of(static_cast<int>(i), cs);
+        const auto id = static_cast<std::int32_t>(i);
+        per_node[i] = by_rays ? graph.edges_to(rays, from, id, options.theta_max,
+                                               graph.reachable_candidates(rays, from, options.theta_max))
+                              : graph.edges_to(rays, from, id, options.theta_max, all);
+      }
+    };
+    const int threads = std::min(std::max(1, options.threads), static_cast<int>(std::max<std::size_t>(1, sources.size())));
+    if (threads == 1) {
+      worker();
+    } else {
+      std::vector<std::thread> pool;
+      for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+      for (auto& t : pool) t.join();
     }
   };
-  const int threads = std::max(1, options.threads);
-  if (threads == 1) {
-    worker();
+  if (!options.reach_from) {
+    std::vector<std::size_t> sources;
+    for (std::size_t i = 0; i < n_nodes; i += std::max<std::size_t>(1, options.source_stride)) sources.push_back(i);
+    build_sources(sources);
+    graph.sources_built_ = sources.size();
   } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
+    // Wave by wave from the start's nodes: each wave's out-edges, then the nodes they and
+    // the relaxations reach for the first time.
+    // Each primitive's nodes by start, and its longest node: the nodes holding node v start
+    // at most at v's start and at least the longest length before v's end. Held within ten
+    // times C's tolerance: more than the router's relaxations ask (a superset is safe).
+    std::vector<std::size_t> by_start(n_nodes);
+    std::vector<double> longest(face_count, 0.0);
+    for (std::size_t f = 0; f < face_count; ++f) {
+      const auto first = by_start.begin() + static_cast<std::ptrdiff_t>(graph.face_begin_[f]);
+      const auto last = by_start.begin() + static_cast<std::ptrdiff_t>(graph.face_begin_[f + 1]);
+      std::iota(first, last, graph.face_begin_[f]);
+      std::sort(first, last, [&](std::size_t a, std::size_t b) {
+        return graph.nodes_[a].start != graph.nodes_[b].start ? graph.nodes_[a].start < graph.nodes_[b].start : a < b;
+      });
+      for (auto it = first; it != last; ++it) longest[f] = std::max(longest[f], graph.nodes_[*it].length);
+    }
+    const double hold_tol = 10.0 * cs.tolerance();
+    std::vector<char> reached(n_nodes, 0);
+    std::vector<std::size_t> wave;
+    const auto reach = [&](std::size_t v) {
+      if (!reached[v]) reached[v] = 1, wave.push_back(v);
+    };
+    std::vector<int> seeds = nodes_holding(graph.nodes_, cs, *options.reach_from);
+    if (seeds.empty())
+      for (const Edge& e : graph.edges_from(rays, *options.reach_from, -1, options.theta_max)) seeds.push_back(e.target);
+    for (const int v : seeds) reach(static_cast<std::size_t>(v));
+    while (!wave.empty()) {
+      const std::vector<std::size_t> sources = std::move(wave);
+      wave.clear();
+      build_sources(sources);
+      graph.sources_built_ += sources.size();
+      for (const std::size_t v : sources) {
+        for (const Edge& e : per_node[v]) reach(static_cast<std::size_t>(e.target));
+        const Node& n = graph.nodes_[v];
+        const auto f = static_cast<std::size_t>(n.face);
+        const double end = n.start + n.length;
+        const auto last = by_start.begin() + static_cast<std::ptrdiff_t>(graph.face_begin_[f + 1]);
+        for (auto it = std::lower_bound(by_start.begin() + static_cast<std::ptrdiff_t>(graph.face_begin_[f]), last,
+                                        end - longest[f] - hold_tol,
+                                        [&](std::size_t j, double x) { return graph.nodes_[j].start < x; });
+             it != last && graph.nodes_[*it].start <= n.start + hold_tol; ++it)
+          if (graph.nodes_[*it].start + graph.nodes_[*it].length >= end - hold_tol) reach(*it);
+      }
+    }
   }
   graph.out_offsets_.assign(n_nodes + 1, 0);
   std::size_t total = 0;

@@ -8,6 +8,7 @@
 #include "planner/motion/safe_action.h"
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -35,7 +36,17 @@ struct GraphOptions {
   // Edges only from every source_stride-th node (a sample, to estimate the size of the
   // whole graph); 1: every node.
   std::size_t source_stride = 1;
+  // A known start state: then only the nodes a robot starting there can come to be in get
+  // their out-edges. Those are the nodes holding the start (or, when none does, the
+  // targets of its safe first steps), then every edge's target and every node holding a
+  // node reached (a robot in a segment is in every segment holding it). No plan from
+  // this start leaves them, so its plans are the same as on the whole graph.
+  std::optional<StateSegment> reach_from;
 };
+
+// The nodes on the face of `at` holding its point at.p (within the tolerance of C),
+// ascending; none when `at` lies on no face (an arc). `nodes` as SegmentGraph::nodes().
+std::vector<int> nodes_holding(const std::vector<Node>& nodes, const ConfigurationSpace& cspace, const StateSegment& at);
 
 // The possible states of `node` (its inward direction: the face's normal, or the radial
 // direction at a sub-arc's middle).
@@ -56,6 +67,9 @@ class SegmentGraph {
   }
   // Edges sorted by source, then target.
   const std::vector<Edge>& edges() const { return edges_; }
+  // How many nodes had their out-edges built: all but those GraphOptions::reach_from (or
+  // source_stride) left out.
+  std::size_t sources_built() const { return sources_built_; }
   // Indices into edges() of the edges leaving `node`.
   std::span<const Edge> out_edges(int node) const;
   std::size_t first_out_edge(int node) const { return out_offsets_[static_cast<std::size_t>(node)]; }
@@ -96,6 +110,7 @@ class SegmentGraph {
   std::vector<Node> nodes_;
   std::size_t face_count_ = 0;  // faces of dC: primitive ids from here on are arcs
   std::vector<Edge> edges_;
+  std::size_t sources_built_ = 0;
   std::vector<std::size_t> out_offsets_;  // CSR: size nodes + 1
   std::vector<std::size_t> face_begin_;   // nodes of primitive f: [face_begin_[f], face_begin_[f+1])
   std::vector<std::size_t> by_start_;     // node indices, run by run

@@ -8,6 +8,7 @@
 #include "planner/plan/resource_usage.h"
 #include "planner/plan/route_paper.h"
 #include "planner/plan/route_tour.h"
+#include "planner/plan/start_choice.h"
 
 #include <chrono>
 #include <cmath>
@@ -68,11 +69,17 @@ PlanResult plan_coverage(const Environment& environment, const PlannerOptions& o
   result.cspace_components = cs.component_count();
   phase_done("cspace", t0);
 
-  // Stage 2: the segment graph.
+  // Stage 2: the segment graph; with a given start, out-edges only where it can lead.
   t0 = Clock::now();
   GraphSettings graph_settings = options.graph;
   graph_settings.kind = result.graph = effective_graph(options);
-  const SegmentGraph graph = build_graph(map.rays(), graph_settings, theta, options.threads, &result.graph_report);
+  std::optional<StateSegment> reach_from;
+  if (options.start) {
+    const BoundaryPoint at = locate_on_boundary(cs, *options.start);
+    if (at.distance <= kStartOffBoundary) reach_from = at.state;  // else choose_start refuses it
+  }
+  const SegmentGraph graph =
+      build_graph(map.rays(), graph_settings, theta, options.threads, &result.graph_report, reach_from);
   result.nodes = graph.nodes().size();
   result.edges = graph.edges().size();
   phase_done("graph", t0);

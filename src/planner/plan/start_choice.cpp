@@ -35,24 +35,14 @@ StartChoice choose_start(const ConditionedMap& map, const SegmentGraph& graph,
   StartChoice choice;
   if (given) {
     const BoundaryPoint at = locate_on_boundary(cs, *given);
-    if (at.distance > 1e-6) {
+    if (at.distance > kStartOffBoundary) {
       throw GeometryError("start (" + std::to_string(given->x()) + ", " + std::to_string(given->y()) +
                           ") is not on the boundary of C: it is " + std::to_string(at.distance) +
                           " m from it (the robot centre must touch a wall, rho = " +
                           std::to_string(map.robot_radius()) + " m)");
     }
     choice.state = at.state;
-    std::vector<int> containing;
-    if (at.state.face >= 0) {
-      const Face& face = cs.faces()[static_cast<std::size_t>(at.state.face)];
-      const double s = face.unit().dot(at.state.p - face.a);
-      for (std::size_t v = 0; v < graph.nodes().size(); ++v) {
-        const Node& n = graph.nodes()[v];
-        if (n.face != at.state.face) continue;
-        if (s >= n.start - cs.tolerance() && s <= n.start + n.length + cs.tolerance())
-          containing.push_back(static_cast<int>(v));
-      }
-    }
+    std::vector<int> containing = nodes_holding(graph.nodes(), cs, at.state);
     choice.containing = containing;
     if (!containing.empty()) {
       std::sort(containing.begin(), containing.end(), larger);

@@ -19,6 +19,9 @@ struct BoundaryPoint {
 };
 BoundaryPoint locate_on_boundary(const ConfigurationSpace& cspace, const Vec2& x);
 
+// A given start further than this from dC is refused, metres.
+constexpr double kStartOffBoundary = 1e-6;
+
 struct StartChoice {
   std::optional<StateSegment> state;  // the known start state, when one was given
   std::vector<int> nodes;             // candidate start nodes, in the order to try them
@@ -27,7 +30,7 @@ struct StartChoice {
   std::string rule;                   // how the start was chosen, in words
 };
 
-// With `given`: snapped onto dC (throws GeometryError when it is more than 1e-6 m away);
+// With `given`: snapped onto dC (throws GeometryError when it is more than kStartOffBoundary away);
 // the node containing it in the largest component, else the safe first step into the
 // largest component reachable, else none (stuck). Without: the first nodes of the largest
 // components with a cycle (at most `candidates`, each at least a quarter of the largest).

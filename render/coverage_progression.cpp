@@ -50,7 +50,8 @@ std::vector<std::size_t> block_boundaries(std::size_t steps, std::size_t max_blo
   return out;
 }
 
-CoverageProgression::CoverageProgression(const SavedPlan& plan, int threads) : threads_(std::max(1, threads)) {
+CoverageProgression::CoverageProgression(const SavedPlan& plan, int threads, bool with_region)
+    : threads_(std::max(1, threads)), with_region_(with_region) {
   const std::string origin = (plan.dir / "plan.json").string();
   std::unique_ptr<Environment> environment;
   try {
@@ -93,7 +94,8 @@ CoverageProgression::CoverageProgression(const SavedPlan& plan, int threads) : t
   for (const MultiPolygon& r : regions_)
     region_bounds_.push_back(r.empty() ? std::pair<Vec2, Vec2>{} : bounds(r.front().outer));
 
-  // The tiles: W's bounding box, grown by rho (every region lies in W), cut kTiles x kTiles.
+  // The tiles: W's bounding box, grown by rho (every region lies in W), cut kTiles x kTiles,
+  // their unions all in the integer frame of that box.
   {
     const Vec2 lo = environment->min_corner() - Vec2(plan.robot_radius, plan.robot_radius);
     const Vec2 hi = environment->max_corner() + Vec2(plan.robot_radius, plan.robot_radius);
@@ -102,7 +104,7 @@ CoverageProgression::CoverageProgression(const SavedPlan& plan, int threads) : t
     tile_size_ = size;
     for (int j = 0; j < kTiles; ++j)
       for (int i = 0; i < kTiles; ++i) {
-        Tile tile;
+        Tile tile{.union_so_far = GrowingUnion(lo, hi)};
         tile.lo = lo + Vec2(i * size.x(), j * size.y());
         tile.hi = lo + Vec2((i + 1) * size.x(), (j + 1) * size.y());
         if (i + 1 == kTiles) tile.hi.x() = hi.x();
@@ -160,7 +162,7 @@ const CoverageSnapshot& CoverageProgression::advance_to(std::size_t steps) {
   // are convex: one convex clip each), in the order of the fresh regions. Only the tiles
   // near a region's box are tested (one tile more on each side against rounding; the exact
   // test below decides). Tiles are independent: on threads, deterministic.
-  std::vector<std::vector<MultiPolygon>> pieces(tiles_.size());
+  std::vector<std::vector<Ring>> pieces(tiles_.size());
   const auto tile_index = [&](double v, double lo, double size) {
     return std::clamp(static_cast<long>(std::floor((v - lo) / size)), 0L, static_cast<long>(kTiles) - 1);
   };
@@ -179,7 +181,7 @@ const CoverageSnapshot& CoverageProgression::advance_to(std::size_t steps) {
         const Tile& tile = tiles_[t];
         if (hi.x() < tile.lo.x() || lo.x() > tile.hi.x() || hi.y() < tile.lo.y() || lo.y() > tile.hi.y()) continue;
         Ring piece = clip_convex(outer, tile.ring);
-        if (!piece.empty()) pieces[t].push_back({Polygon{std::move(piece), {}}});
+        if (!piece.empty()) pieces[t].push_back(std::move(piece));
       }
   }
   std::vector<std::size_t> touched;
@@ -189,10 +191,8 @@ const CoverageSnapshot& CoverageProgression::advance_to(std::size_t steps) {
   const auto work = [&] {
     for (std::size_t i = next++; i < touched.size(); i = next++) {
       Tile& tile = tiles_[touched[i]];
-      std::vector<MultiPolygon>& parts = pieces[touched[i]];
-      if (!tile.covered.empty()) parts.push_back(std::move(tile.covered));
-      tile.covered = union_all(parts, 1);
-      tile.area = area(tile.covered);
+      tile.union_so_far.add(pieces[touched[i]]);
+      if (with_region_) tile.covered = tile.union_so_far.region();
     }
   };
   std::vector<std::thread> pool;
@@ -202,8 +202,8 @@ const CoverageSnapshot& CoverageProgression::advance_to(std::size_t steps) {
   current_.covered.clear();
   current_.area = 0.0;
   for (const Tile& tile : tiles_) {
-    current_.covered.insert(current_.covered.end(), tile.covered.begin(), tile.covered.end());
-    current_.area += tile.area;
+    if (with_region_) current_.covered.insert(current_.covered.end(), tile.covered.begin(), tile.covered.end());
+    current_.area += tile.union_so_far.area();
   }
   return current_;
 }

@@ -4,6 +4,7 @@
 // after the last step its region is the run's ccr.wkt.
 #pragma once
 
+#include "planner/coverage/growing_union.h"
 #include "planner/geometry/polygon.h"
 #include "render/saved_plan.h"
 
@@ -19,7 +20,8 @@ struct CoverageSnapshot {
   double plan_length = 0.0;  // metres the nominal execution drove in those steps
   // The union of the regions of those steps (as the planner builds the CCR), as the pieces
   // of a grid of tiles: polygons that touch along tile lines, never overlap. Fill them as
-  // one path (even-odd) or union them for one valid geometry.
+  // one path (even-odd) or union them for one valid geometry. Empty when the progression
+  // keeps areas only (its constructor's `with_region` false).
   MultiPolygon covered;
   // Union of the regions of the steps since the previous snapshot (the last advance_to):
   // covered = previous covered + added. May overlap the previous coverage.
@@ -37,7 +39,9 @@ class CoverageProgression {
   // threads, the result does not depend on it) and the nominal plan length after every
   // step (rays shot on the configuration space of W, as the planner measures it). Starts
   // at step 0 (nothing covered). Throws io::InputError naming plan.json when W is invalid.
-  CoverageProgression(const SavedPlan& plan, int threads = 1);
+  // Without `with_region` the snapshots' `covered` stays empty (their area is the same):
+  // the report's viewer needs the area only.
+  CoverageProgression(const SavedPlan& plan, int threads = 1, bool with_region = true);
   ~CoverageProgression();
   CoverageProgression(const CoverageProgression&) = delete;
   CoverageProgression& operator=(const CoverageProgression&) = delete;
@@ -74,14 +78,15 @@ class CoverageProgression {
   struct Tile {
     Vec2 lo{0, 0}, hi{0, 0};
     Ring ring;             // the tile, counter-clockwise
-    MultiPolygon covered;  // the coverage so far inside the tile
-    double area = 0.0;
+    GrowingUnion union_so_far;  // the coverage so far inside the tile (its area: m^2)
+    MultiPolygon covered;  // union_so_far as polygons, kept with_region only
   };
   std::vector<Tile> tiles_;  // row by row: tile (i, j) is tiles_[j * kTiles + i]
   Vec2 tiles_lo_{0, 0}, tile_size_{1, 1};  // metres
   std::vector<double> plan_lengths_;
   double free_area_ = 0.0;
   int threads_ = 1;
+  bool with_region_ = true;
   CoverageSnapshot current_;
 };
 

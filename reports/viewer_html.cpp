@@ -121,7 +121,7 @@ std::string viewer_html(const render::SavedPlan& plan, const ViewerData& data, c
 
 fs::path write_run_viewer(const fs::path& run_dir, const std::string& back_href, const ViewerDataOptions& options) {
   const render::SavedPlan plan = render::read_saved_plan(run_dir);
-  render::CoverageProgression progression(plan);
+  render::CoverageProgression progression(plan, 1, false);  // the viewer needs the areas only
   const ViewerData data = viewer_data(plan, progression, options);
   const fs::path file = run_dir / "viewer.html";
   io::write_file_atomically(file, viewer_html(plan, data, back_href));

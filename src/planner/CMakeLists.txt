@@ -19,6 +19,7 @@ surecover_library(surecover_planner
     coverage/certainly_covered.cpp
     coverage/envelope.cpp
     coverage/region_union.cpp
+    coverage/growing_union.cpp
     coverage/coverage_tracker.cpp
     graph/layers.cpp
     graph/heading_interval.cpp

@@ -5,6 +5,7 @@
 #include "planner/coverage/coverage_counts.h"
 #include "planner/coverage/coverage_grid.h"
 #include "planner/coverage/envelope.h"
+#include "planner/coverage/growing_union.h"
 #include "planner/coverage/region_union.h"
 #include "planner/coverage/stadium.h"
 
@@ -212,6 +213,42 @@ TEST(RegionUnion, OutputIsValidWhereRegionsTouchAtAPoint) {
   EXPECT_EQ(island.size(), 2u);
   EXPECT_NEAR(area(island), 36 - 16 + 4, 1e-12);
 }
+
+TEST(GrowingUnion, AreaAndRegionAreTheUnionOfEverythingAdded) {
+  // Rings added in three growths, in the frame of [-1, 6]^2: overlapping and touching
+  // squares, a clockwise ring, a frame closing a hole, and a ring already inside.
+  GrowingUnion grown(Vec2(-1, -1), Vec2(6, 6));
+  EXPECT_TRUE(grown.empty());
+  EXPECT_EQ(grown.area(), 0.0);
+  grown.add({});
+  EXPECT_TRUE(grown.empty());
+  const auto ring = [](double x, double y, double w, double h) {
+    return Ring{{x, y}, {x + w, y}, {x + w, y + h}, {x, y + h}};
+  };
+  Ring clockwise = ring(0.5, 0, 1, 1);
+  std::reverse(clockwise.begin(), clockwise.end());
+  std::vector<std::vector<Ring>> growths = {
+      {ring(0, 0, 1, 1), clockwise},                                // 1.5
+      {ring(2, 0, 3, 1), ring(4, 1, 1, 3), ring(2, 3, 2, 1)},        // three bars of a frame
+      {ring(2, 1, 1, 2), ring(0.2, 0.2, 0.3, 0.3), ring(5, 5, 1, 1)}  // its last bar, one inside, one touching nothing
+  };
+  std::vector<MultiPolygon> all;
+  const double expected[] = {1.5, 1.5 + 3 + 3 + 2, 1.5 + 8 + 2 + 1};
+  for (std::size_t g = 0; g < growths.size(); ++g) {
+    grown.add(growths[g]);
+    for (const Ring& r : growths[g]) all.push_back(MultiPolygon{Polygon{r, {}}});
+    EXPECT_NEAR(grown.area(), expected[g], 1e-12) << "after growth " << g;
+    const MultiPolygon region = grown.region();
+    EXPECT_TRUE(valid(region)) << g;
+    EXPECT_NEAR(area(region), grown.area(), 1e-12) << g;
+    EXPECT_NEAR(area(union_all({region, union_all(all, 1)}, 1)), area(union_all(all, 1)), 1e-12) << g;
+  }
+  // The frame of bars encloses the 1 x 1 hole at (3, 1).
+  const MultiPolygon region = grown.region();
+  const std::size_t holes = std::count_if(region.begin(), region.end(), [](const Polygon& p) { return !p.holes.empty(); });
+  EXPECT_EQ(holes, 1u);
+}
+
 
 TEST(RegionUnion, ManyConvexRegionsAgreeWithBoostAndClaimNothingOutside) {
   // 3,000 random convex polygons (inscribed stadia) over a 20 m square: the merge tree's

@@ -1,6 +1,7 @@
 // Purpose: the coverage progression of a saved plan (render/coverage_progression.h): after
 // all steps its region is the run's ccr.wkt and its length the plan's, blocks grow it
-// monotonically to the same region, and the boundaries of blocks are spread evenly.
+// monotonically to the same region (the same areas when only areas are kept), and the
+// boundaries of blocks are spread evenly.
 #include "io/wkt.h"
 #include "planner/coverage/region_union.h"
 #include "render/coverage_progression.h"
@@ -70,6 +71,21 @@ TEST(CoverageProgression, BlocksGrowTheRegionMonotonicallyToTheSameEnd) {
   EXPECT_GE(added_area, previous_area * (1 - 1e-9)) << "the blocks' regions cover the whole region";
   EXPECT_THROW(progression.advance_to(3), std::invalid_argument) << "backwards";
   EXPECT_THROW(progression.advance_to(plan.steps.size() + 1), std::invalid_argument);
+}
+
+TEST(CoverageProgression, AreasOnlyGiveTheSameAreasWithoutTheRegion) {
+  // The report's viewer keeps areas only: every block's area is the one with the region
+  // kept, to the bit (the same unions in the same frame), and no region is built.
+  const SavedPlan plan = read_saved_plan(testing::smoke_results() / "runs/l_shape/theta_2.0");
+  CoverageProgression with(plan), without(plan, 2, false);
+  for (const std::size_t k : block_boundaries(plan.steps.size(), 40)) {
+    const CoverageSnapshot& a = with.advance_to(k);
+    const CoverageSnapshot& b = without.advance_to(k);
+    EXPECT_EQ(b.area, a.area) << k;
+    EXPECT_TRUE(b.covered.empty()) << k;
+    EXPECT_NEAR(area(b.added), area(a.added), 1e-12 * a.area) << k;
+  }
+  EXPECT_FALSE(with.current().covered.empty());
 }
 
 TEST(CoverageProgression, RepeatedStepsShareTheirRegionAndAddNothing) {

@@ -402,11 +402,11 @@ SegmentGraph SegmentGraph::build(const RayShooter& rays, std::vector<Node> nodes
     build_sources(sources);
     graph.sources_built_ = sources.size();
   } else {
-    // Wave by wave from the start's nodes: each wave's out-edges, then the nodes they and
-    // the relaxations reach for the first time.
-    // Each primitive's nodes by start, and its longest node: the nodes holding node v start
-    // at most at v's start and at least the longest length before v's end. Held within ten
-    // times C's tolerance: more than the router's relaxations ask (a superset is safe).
+    // Wave by wave from the start's nodes: each wave's out-edges, then the nodes that they
+    // and the relaxations reach for the first time. For the relaxations, each primitive's
+    // nodes by start and its longest node: the nodes holding node v start at most at v's
+    // start and at least the longest length before v's end. Held within ten times C's
+    // tolerance: more than the router's relaxations ask (a superset is safe).
     std::vector<std::size_t> by_start(n_nodes);
     std::vector<double> longest(face_count, 0.0);
     for (std::size_t f = 0; f < face_count; ++f) {

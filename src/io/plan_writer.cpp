@@ -91,6 +91,7 @@ json plan_header_json(const std::string& map_name, const Environment& environmen
       {"graph", {{"builder", graph_kind_name(result.graph)},
                  {"nodes", result.nodes}, {"edges", result.edges},
                  {"nodes_with_edges", result.graph_report.sources},
+                 {"focused", result.graph_report.focused},
                  {"layer_nodes", result.graph_report.layer_nodes},
                  {"face_nodes", result.graph_report.face_nodes},
                  {"corner_nodes", result.graph_report.corner_nodes},

@@ -74,6 +74,7 @@ py::dict graph_dict(const PlanResult& r) {
   d["arc_nodes"] = r.graph_report.arc_nodes;
   d["landing_rounds"] = r.graph_report.landing_rounds;
   d["nodes_with_edges"] = r.graph_report.sources;
+  d["focused"] = r.graph_report.focused;
   return d;
 }
 

@@ -2,10 +2,12 @@
 // adaptive graph keeps the paper's layer nodes and adds face, corner and landing segments
 // within its node budget; on degenerate faces (shorter than every layer, collinear
 // neighbours, a gap exactly 2 rho wide) every edge still lands inside its target; the
-// graph does not depend on the thread count.
+// graph does not depend on the thread count; a start that reaches little gets the landing
+// rounds where it can be.
 #include "planner/graph/adaptive_nodes.h"
 #include "planner/graph/graph_builder.h"
 #include "planner/plan/conditioned_map.h"
+#include "planner/plan/start_choice.h"
 
 #include "io/map_reader.h"
 #include "support/claimed_plan.h"
@@ -292,6 +294,36 @@ TEST(GraphBuilder, TheEdgeLimitLowersTheNodeBudget) {
   EXPECT_EQ(larger, standard) << "the node budget binds, not the edge limit";
 }
 
+TEST(GraphBuilder, AStartThatReachesLittleGetsTheLandingRoundsWhereItCanBe) {
+  // Two rooms that no robot passes between (maps/small/narrow_passage.yaml: C is two
+  // components), the start in the left one, which holds about half of the initial nodes
+  // (the default focus_below, 0.5, is just above them: 1 here). Without the focus the
+  // landing rounds ask both rooms alike; with it the nodes out of reach are left out and
+  // more rounds from the reached ones spend their budget, so more of the graph lies where
+  // the robot can be.
+  const Environment env = load("maps/small/narrow_passage.yaml");
+  const ConditionedMap map(env, 0.3);
+  const StateSegment start = locate_on_boundary(map.cspace(), Vec2(0.3, 1.0)).state;
+  GraphSettings spread = settings(GraphKind::kAdaptive);
+  spread.adaptive.focus_below = 0.0;
+  GraphSettings focus = settings(GraphKind::kAdaptive);
+  focus.adaptive.focus_below = 1.0;
+  GraphReport spread_report, focused_report, whole_report;
+  const SegmentGraph a = build_graph(map.rays(), spread, 1 * kDeg, 2, &spread_report, start);
+  const SegmentGraph b = build_graph(map.rays(), focus, 1 * kDeg, 2, &focused_report, start);
+  const SegmentGraph whole = build_graph(map.rays(), focus, 1 * kDeg, 2, &whole_report);
+  EXPECT_FALSE(spread_report.focused);
+  EXPECT_TRUE(focused_report.focused);
+  EXPECT_FALSE(whole_report.focused) << "no start, no focus";
+  EXPECT_EQ(a.nodes().size(), whole.nodes().size()) << "unfocused, a start changes only which nodes get edges";
+  EXPECT_GT(focused_report.sources, spread_report.sources) << "more nodes where the start leads";
+  EXPECT_LT(spread_report.sources, a.nodes().size()) << "the other room is out of reach";
+  for (std::size_t v = 0; v < b.nodes().size(); ++v)
+    EXPECT_TRUE(b.built_from(static_cast<int>(v)) || is_landing_node(b.nodes()[v]))
+        << "a node placed before the rounds and out of reach is left out: " << v;
+  expect_edges_land_in_targets(b, map.cspace(), "focused");
+}
+
 TEST(GraphBuilder, BadSettingsAreRefused) {
   GraphSettings s;
   s.adaptive.node_budget = 0.5;
@@ -314,6 +346,13 @@ TEST(GraphBuilder, BadSettingsAreRefused) {
   s = GraphSettings{};
   s.adaptive.later_round_extra = std::nan("");
   EXPECT_THROW(validate_graph_settings(s), std::invalid_argument);
+  s = GraphSettings{};
+  for (const double bad : {-0.1, 1.5, std::nan("")}) {
+    s.adaptive.focus_below = bad;
+    EXPECT_THROW(validate_graph_settings(s), std::invalid_argument) << bad;
+  }
+  s.adaptive.focus_below = 0.0;
+  EXPECT_NO_THROW(validate_graph_settings(s));
   EXPECT_EQ(parse_graph_kind("paper"), GraphKind::kPaper);
   EXPECT_EQ(parse_graph_kind("adaptive"), GraphKind::kAdaptive);
   EXPECT_THROW(parse_graph_kind("table"), std::invalid_argument);

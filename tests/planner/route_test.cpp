@@ -280,6 +280,27 @@ TEST(Routers, AStartsReachAloneGivesTheSamePlanAsTheWholeGraph) {
   EXPECT_GT(left_out, 0u) << "every node was within the starts' reach: the restriction went untested";
 }
 
+TEST(TourRouter, AFocusedGraphCoversAtLeastAsMuchAndHoldsItsClaims) {
+  // Two rooms no robot passes between (maps/small/narrow_passage.yaml), the start in the
+  // left one, focused (AdaptiveGraphSettings::focus_below 1: the start reaches about half
+  // of the initial nodes): the nodes out of reach are left out and more landing rounds from
+  // the reached ones spend their budget. The plan covers at least what the graph with the
+  // rounds spread over both rooms gives, and the simulator finds no violation.
+  const Environment env = load("maps/small/narrow_passage.yaml");
+  PlannerOptions focused = options_at(1.0, RouterKind::kTour);
+  focused.start = Vec2(0.3, 1.0);
+  focused.graph.adaptive.focus_below = 1.0;
+  PlannerOptions spread = focused;
+  spread.graph.adaptive.focus_below = 0.0;
+  const PlanResult f = plan_coverage(env, focused);
+  const PlanResult s = plan_coverage(env, spread);
+  EXPECT_TRUE(f.graph_report.focused);
+  EXPECT_FALSE(s.graph_report.focused);
+  EXPECT_GE(f.coverage_ratio, s.coverage_ratio - 1e-9);
+  EXPECT_GT(f.coverage_ratio, 0.45) << "the left room, about half of W";
+  EXPECT_EQ(simulator_violations(env, focused, f), 0);
+}
+
 TEST(TourRouter, AStartWhoseComponentsAreSingleNodesStillMoves) {
   // The depot at 3 degrees from configs/real-maps.yaml's start: every node holding the
   // start is a strongly connected component of one node, and no component the start

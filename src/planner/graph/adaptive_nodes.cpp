@@ -103,6 +103,8 @@ class FaceIndex {
 
 }  // namespace
 
+bool is_landing_node(const Node& node) { return node.layer >= kLandingLayer; }
+
 std::vector<Node> face_segments(const ConfigurationSpace& cspace, double shorter_than, double min_segment) {
   std::vector<Node> out;
   const auto& faces = cspace.faces();

@@ -22,6 +22,10 @@ std::vector<Node> face_segments(const ConfigurationSpace& cspace, double shorter
 
 std::vector<Node> corner_segments(const ConfigurationSpace& cspace, double min_segment);
 
+// True for a node that a landing round placed (on a face or an arc), false for the layers
+// and the face and corner segments placed before the rounds.
+bool is_landing_node(const Node& node);
+
 struct LandingSettings {
   double theta_max = 0.0;     // radians
   double min_segment = 0.02;  // metres: images are widened to at least this

@@ -23,6 +23,10 @@ struct GraphReport {
   std::size_t arc_nodes = 0;  // of the landing nodes, those on arcs of dC
   int landing_rounds = 0;  // rounds that added nodes
   std::size_t sources = 0;  // nodes whose out-edges were built (all, or those a given start reaches)
+  // The nodes the given start does not reach were left out and more landing rounds placed
+  // from those it reaches (AdaptiveGraphSettings::focus_below); the counts above then add
+  // both placements' rounds.
+  bool focused = false;
 };
 
 // The graph for a robot with heading error bound theta_max (radians) on `threads` threads.

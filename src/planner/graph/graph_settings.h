@@ -41,6 +41,10 @@ struct AdaptiveGraphSettings {
   // Each landing round after the first may add this share of the nodes the round before
   // added, beyond the budget (so that later rounds happen when the first fills it).
   double later_round_extra = 0.25;
+  // With a given start: when it reaches less than this share of the nodes placed before
+  // the landing rounds, the nodes it does not reach are left out and more landing rounds
+  // from those it reaches spend their budget, where the robot can be (0: never). In [0, 1].
+  double focus_below = 0.5;
 };
 
 struct GraphSettings {

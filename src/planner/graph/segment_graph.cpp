@@ -401,6 +401,8 @@ SegmentGraph SegmentGraph::build(const RayShooter& rays, std::vector<Node> nodes
     for (std::size_t i = 0; i < n_nodes; i += std::max<std::size_t>(1, options.source_stride)) sources.push_back(i);
     build_sources(sources);
     graph.sources_built_ = sources.size();
+    graph.built_.assign(n_nodes, 0);
+    for (const std::size_t v : sources) graph.built_[v] = 1;
   } else {
     // Wave by wave from the start's nodes: each wave's out-edges, then the nodes that they
     // and the relaxations reach for the first time. For the relaxations, each primitive's
@@ -419,7 +421,8 @@ SegmentGraph SegmentGraph::build(const RayShooter& rays, std::vector<Node> nodes
       for (auto it = first; it != last; ++it) longest[f] = std::max(longest[f], graph.nodes_[*it].length);
     }
     const double hold_tol = 10.0 * cs.tolerance();
-    std::vector<char> reached(n_nodes, 0);
+    std::vector<char>& reached = graph.built_;
+    reached.assign(n_nodes, 0);
     std::vector<std::size_t> wave;
     const auto reach = [&](std::size_t v) {
       if (!reached[v]) reached[v] = 1, wave.push_back(v);

@@ -70,6 +70,8 @@ class SegmentGraph {
   // How many nodes had their out-edges built: all but those GraphOptions::reach_from (or
   // source_stride) left out.
   std::size_t sources_built() const { return sources_built_; }
+  // Whether node `node` had its out-edges built (it may have none).
+  bool built_from(int node) const { return built_[static_cast<std::size_t>(node)] != 0; }
   // Indices into edges() of the edges leaving `node`.
   std::span<const Edge> out_edges(int node) const;
   std::size_t first_out_edge(int node) const { return out_offsets_[static_cast<std::size_t>(node)]; }
@@ -111,6 +113,7 @@ class SegmentGraph {
   std::size_t face_count_ = 0;  // faces of dC: primitive ids from here on are arcs
   std::vector<Edge> edges_;
   std::size_t sources_built_ = 0;
+  std::vector<char> built_;  // per node: built_from
   std::vector<std::size_t> out_offsets_;  // CSR: size nodes + 1
   std::vector<std::size_t> face_begin_;   // nodes of primitive f: [face_begin_[f], face_begin_[f+1])
   std::vector<std::size_t> by_start_;     // node indices, run by run

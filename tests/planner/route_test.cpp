@@ -224,7 +224,9 @@ TEST(TourRouter, DoorsInLineArePassedByWayOfTheJambsCorner) {
   // Three rooms in a column, doors in line (maps/small/doors_in_line.yaml), start in the top
   // room. At 1 degree the rays through the first door split between the second door's
   // jamb and the room beyond: only a node on the arc of C about the jamb (the robot touching
-  // its corner) holds them. Without such nodes the plan stays in the top room.
+  // its corner) holds them. Without such nodes (and without the focus on the start's reach,
+  // whose extra landing rounds alone pass the first door: 0.63) the plan stays in the top
+  // room.
   const io::MapFile map = io::read_map(testing::repo_path("maps/small/doors_in_line.yaml"));
   PlannerOptions options = options_at(1.0, RouterKind::kTour);
   options.start = map.start;
@@ -233,6 +235,7 @@ TEST(TourRouter, DoorsInLineArePassedByWayOfTheJambsCorner) {
   EXPECT_TRUE(std::any_of(r.steps.begin(), r.steps.end(), [](const PlanStep& s) { return s.to_arc_centre.has_value(); }));
   EXPECT_EQ(simulator_violations(map.environment, options, r), 0);
   options.graph.adaptive.arc_segments = false;
+  options.graph.adaptive.focus_below = 0.0;
   const PlanResult faces_only = plan_coverage(map.environment, options);
   EXPECT_LT(faces_only.coverage_ratio, 0.5);
 }

@@ -218,10 +218,10 @@ TEST(GrowingUnion, AreaAndRegionAreTheUnionOfEverythingAdded) {
   // Rings added in three growths, in the frame of [-1, 6]^2: overlapping and touching
   // squares, a clockwise ring, a frame closing a hole, and a ring already inside.
   GrowingUnion grown(Vec2(-1, -1), Vec2(6, 6));
-  EXPECT_TRUE(grown.empty());
   EXPECT_EQ(grown.area(), 0.0);
+  EXPECT_TRUE(grown.region().empty());
   grown.add({});
-  EXPECT_TRUE(grown.empty());
+  EXPECT_TRUE(grown.region().empty());
   const auto ring = [](double x, double y, double w, double h) {
     return Ring{{x, y}, {x + w, y}, {x + w, y + h}, {x, y + h}};
   };

@@ -30,8 +30,6 @@ void GrowingUnion::add(const std::vector<Ring>& rings) {
   area_ = units / (impl_->frame.scale * impl_->frame.scale);
 }
 
-bool GrowingUnion::empty() const { return impl_->paths.empty(); }
-
 MultiPolygon GrowingUnion::region() const {
   MultiPolygon out;
   if (impl_->paths.empty()) return out;

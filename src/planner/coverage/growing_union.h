@@ -22,7 +22,6 @@ class GrowingUnion {
   // Unions `rings` (simple rings without holes, either orientation) into the region, in
   // one Clipper union with what it holds.
   void add(const std::vector<Ring>& rings);
-  bool empty() const;
   // m^2 of the region as held (the integer paths' signed areas summed), exact but for the
   // rounding into the frame.
   double area() const { return area_; }

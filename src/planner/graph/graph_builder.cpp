@@ -139,10 +139,13 @@ SegmentGraph build_graph(const RayShooter& rays, const GraphSettings& settings, 
   // A given start that reaches few of the nodes placed before the landing rounds: the nodes
   // it does not reach are left out, and landing rounds from those it reaches spend the
   // budget they held.
-  std::size_t initial = 0, reached = 0;
-  for (std::size_t v = 0; v < graph.nodes().size(); ++v)
-    if (!is_landing_node(graph.nodes()[v])) ++initial, reached += graph.built_from(static_cast<int>(v)) ? 1 : 0;
-  if (reach_from && static_cast<double>(reached) < settings.adaptive.focus_below * static_cast<double>(initial)) {
+  const auto few_reached = [&] {
+    std::size_t initial = 0, reached = 0;
+    for (std::size_t v = 0; v < graph.nodes().size(); ++v)
+      if (!is_landing_node(graph.nodes()[v])) ++initial, reached += graph.built_from(static_cast<int>(v)) ? 1 : 0;
+    return static_cast<double>(reached) < settings.adaptive.focus_below * static_cast<double>(initial);
+  };
+  if (reach_from && few_reached()) {
     std::vector<Node> kept;
     for (std::size_t v = 0; v < graph.nodes().size(); ++v)
       if (graph.built_from(static_cast<int>(v))) kept.push_back(graph.nodes()[v]);

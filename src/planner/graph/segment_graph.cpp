@@ -10,7 +10,6 @@
 #include <bit>
 #include <limits>
 #include <numbers>
-#include <numeric>
 #include <optional>
 #include <thread>
 
@@ -58,6 +57,10 @@ std::vector<int> nodes_holding(const std::vector<Node>& nodes, const Configurati
       out.push_back(static_cast<int>(v));
   }
   return out;
+}
+
+std::size_t SegmentGraph::sources_built() const {
+  return static_cast<std::size_t>(std::count(built_.begin(), built_.end(), char{1}));
 }
 
 std::span<const Edge> SegmentGraph::out_edges(int node) const {
@@ -209,8 +212,8 @@ double SegmentGraph::candidate_pad(const ConfigurationSpace& cspace) {
   return 1e4 * cspace.tolerance();
 }
 
-void SegmentGraph::add_nodes_meeting(std::size_t face, double lo, double hi, double pad,
-                                     std::vector<std::uint64_t>& found) const {
+template <typename Fn>
+void SegmentGraph::for_each_node_meeting(std::size_t face, double lo, double hi, double pad, Fn&& fn) const {
   for (std::size_t r = face_runs_[face]; r < face_runs_[face + 1]; ++r) {
     const Run& run = runs_[r];
     const auto run_end = by_start_.begin() + static_cast<std::ptrdiff_t>(run.end);
@@ -221,9 +224,14 @@ void SegmentGraph::add_nodes_meeting(std::size_t face, double lo, double hi, dou
     for (; it != run_end; ++it) {
       const Node& n = nodes_[*it];
       if (n.start > hi + pad) break;
-      if (n.start + n.length + pad >= lo) found[*it >> 6] |= std::uint64_t{1} << (*it & 63);
+      if (n.start + n.length + pad >= lo) fn(*it);
     }
   }
+}
+
+void SegmentGraph::add_nodes_meeting(std::size_t face, double lo, double hi, double pad,
+                                     std::vector<std::uint64_t>& found) const {
+  for_each_node_meeting(face, lo, hi, pad, [&](std::size_t j) { found[j >> 6] |= std::uint64_t{1} << (j & 63); });
 }
 
 std::vector<std::size_t> SegmentGraph::reachable_candidates(const RayShooter& rays, const StateSegment& from,
@@ -400,26 +408,13 @@ SegmentGraph SegmentGraph::build(const RayShooter& rays, std::vector<Node> nodes
     std::vector<std::size_t> sources;
     for (std::size_t i = 0; i < n_nodes; i += std::max<std::size_t>(1, options.source_stride)) sources.push_back(i);
     build_sources(sources);
-    graph.sources_built_ = sources.size();
     graph.built_.assign(n_nodes, 0);
     for (const std::size_t v : sources) graph.built_[v] = 1;
   } else {
     // Wave by wave from the start's nodes: each wave's out-edges, then the nodes that they
-    // and the relaxations reach for the first time. For the relaxations, each primitive's
-    // nodes by start and its longest node: the nodes holding node v start at most at v's
-    // start and at least the longest length before v's end. Held within ten times C's
-    // tolerance: more than the router's relaxations ask (a superset is safe).
-    std::vector<std::size_t> by_start(n_nodes);
-    std::vector<double> longest(face_count, 0.0);
-    for (std::size_t f = 0; f < face_count; ++f) {
-      const auto first = by_start.begin() + static_cast<std::ptrdiff_t>(graph.face_begin_[f]);
-      const auto last = by_start.begin() + static_cast<std::ptrdiff_t>(graph.face_begin_[f + 1]);
-      std::iota(first, last, graph.face_begin_[f]);
-      std::sort(first, last, [&](std::size_t a, std::size_t b) {
-        return graph.nodes_[a].start != graph.nodes_[b].start ? graph.nodes_[a].start < graph.nodes_[b].start : a < b;
-      });
-      for (auto it = first; it != last; ++it) longest[f] = std::max(longest[f], graph.nodes_[*it].length);
-    }
+    // and the relaxations (the nodes holding a reached node, within ten times C's
+    // tolerance: more than the router's relaxations ask, and a superset is safe) reach for
+    // the first time.
     const double hold_tol = 10.0 * cs.tolerance();
     std::vector<char>& reached = graph.built_;
     reached.assign(n_nodes, 0);
@@ -435,18 +430,10 @@ SegmentGraph SegmentGraph::build(const RayShooter& rays, std::vector<Node> nodes
       const std::vector<std::size_t> sources = std::move(wave);
       wave.clear();
       build_sources(sources);
-      graph.sources_built_ += sources.size();
       for (const std::size_t v : sources) {
         for (const Edge& e : per_node[v]) reach(static_cast<std::size_t>(e.target));
         const Node& n = graph.nodes_[v];
-        const auto f = static_cast<std::size_t>(n.face);
-        const double end = n.start + n.length;
-        const auto last = by_start.begin() + static_cast<std::ptrdiff_t>(graph.face_begin_[f + 1]);
-        for (auto it = std::lower_bound(by_start.begin() + static_cast<std::ptrdiff_t>(graph.face_begin_[f]), last,
-                                        end - longest[f] - hold_tol,
-                                        [&](std::size_t j, double x) { return graph.nodes_[j].start < x; });
-             it != last && graph.nodes_[*it].start <= n.start + hold_tol; ++it)
-          if (graph.nodes_[*it].start + graph.nodes_[*it].length >= end - hold_tol) reach(*it);
+        graph.for_each_node_meeting(static_cast<std::size_t>(n.face), n.start + n.length, n.start, hold_tol, reach);
       }
     }
   }

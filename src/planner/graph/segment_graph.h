@@ -69,7 +69,7 @@ class SegmentGraph {
   const std::vector<Edge>& edges() const { return edges_; }
   // How many nodes had their out-edges built: all but those GraphOptions::reach_from (or
   // source_stride) left out.
-  std::size_t sources_built() const { return sources_built_; }
+  std::size_t sources_built() const;
   // Whether node `node` had its out-edges built (it may have none).
   bool built_from(int node) const { return built_[static_cast<std::size_t>(node)] != 0; }
   // Indices into edges() of the edges leaving `node`.
@@ -106,13 +106,15 @@ class SegmentGraph {
   // the candidate pad: a superset of those a ray's hit point can be that close to).
   void index_candidates(const RayShooter& rays);
   static double candidate_pad(const ConfigurationSpace& cspace);
+  // Calls fn(node) for every node of `face` meeting [lo - pad, hi + pad]: starting at most at
+  // hi + pad and ending at least at lo - pad (with lo > hi: the nodes holding [hi, lo]).
+  template <typename Fn> void for_each_node_meeting(std::size_t face, double lo, double hi, double pad, Fn&& fn) const;
   // Sets the bit (in `found`, one per node) of every node of `face` meeting [lo - pad, hi + pad].
   void add_nodes_meeting(std::size_t face, double lo, double hi, double pad, std::vector<std::uint64_t>& found) const;
 
   std::vector<Node> nodes_;
   std::size_t face_count_ = 0;  // faces of dC: primitive ids from here on are arcs
   std::vector<Edge> edges_;
-  std::size_t sources_built_ = 0;
   std::vector<char> built_;  // per node: built_from
   std::vector<std::size_t> out_offsets_;  // CSR: size nodes + 1
   std::vector<std::size_t> face_begin_;   // nodes of primitive f: [face_begin_[f], face_begin_[f+1])

@@ -140,6 +140,27 @@ TEST(CoverageGrid, CountsAndMarksSamplePoints) {
   EXPECT_EQ(grid.count_uncovered(r, ~std::size_t{0}), 0u);
 }
 
+TEST(CoverageGrid, MarkingAnotherGridIsTheUnionOfBoth) {
+  // Two overlapping steps on two grids of the same samples: one marked with the other holds
+  // what marking both steps on one grid holds, and counts, skips included, stay exact.
+  const StepRegion a{{1, 0.3}, {1.2, 0.3}, {1, 1.0}, {1.2, 1.0}, kRho};
+  const StepRegion b{{1.1, 0.35}, {1.3, 0.35}, {1.1, 1.05}, {1.3, 1.05}, kRho};
+  const StepRegion probe{{0.9, 0.2}, {1.4, 0.2}, {0.9, 1.2}, {1.4, 1.2}, kRho};
+  CoverageGrid both({0, 0}, {4, 4}, 0.01), first({0, 0}, {4, 4}, 0.01), second({0, 0}, {4, 4}, 0.01);
+  both.mark(a);
+  both.mark(b);
+  first.mark(a);
+  second.mark(b);
+  first.mark(second);
+  EXPECT_EQ(first.covered(), both.covered());
+  EXPECT_GT(first.covered(), second.covered());
+  EXPECT_EQ(first.count_uncovered(probe, ~std::size_t{0}), both.count_uncovered(probe, ~std::size_t{0}));
+  EXPECT_EQ(first.count_uncovered(a, ~std::size_t{0}), 0u);
+  EXPECT_EQ(first.count_uncovered(b, ~std::size_t{0}), 0u);
+  CoverageGrid other({0, 0}, {4, 4}, 0.02);
+  EXPECT_THROW(first.mark(other), std::invalid_argument);
+}
+
 MultiPolygon square(double x, double y, double side) {
   Polygon p;
   p.outer = {{x, y}, {x + side, y}, {x + side, y + side}, {x, y + side}};

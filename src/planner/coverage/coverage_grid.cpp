@@ -5,6 +5,7 @@
 #include <atomic>
 #include <bit>
 #include <cmath>
+#include <stdexcept>
 
 namespace surecover {
 namespace {
@@ -267,6 +268,17 @@ void CoverageGrid::mark(const SampleRows& rows) {
     }
   }
   if (band >= 0) update_band();
+}
+
+void CoverageGrid::mark(const CoverageGrid& other) {
+  if (!same_samples(other)) throw std::invalid_argument("CoverageGrid::mark: the grids sample different points");
+  covered_ = 0;
+  for (std::size_t i = 0; i < bits_.size(); ++i) {
+    store(bits_[i], bits_[i] | other.bits_[i]);
+    covered_ += static_cast<std::size_t>(std::popcount(bits_[i]));
+  }
+  for (long b = 0; b * kBandRows < rows_; ++b)
+    for (long w = 0; w < words_per_row_; ++w) update_full(b, w);
 }
 
 // The region's rows first, then marked as rows: one marking loop for both (the rows cost

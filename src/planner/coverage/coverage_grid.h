@@ -52,6 +52,8 @@ class CoverageGrid {
   // shared word is accessed atomically, so such a count is at least the count after the
   // mark, and "fewer than `enough`" stays true once found.
   void mark(const StepRegion& region);
+  // Marks every sample covered in `other`, which has the same samples (same_samples).
+  void mark(const CoverageGrid& other);
   std::size_t covered() const { return covered_; }
   // Every sample uncovered again (as constructed).
   void clear();

@@ -24,8 +24,16 @@ namespace {
 // Metres added to an edge's own length when ranking edges by new area per metre: about the
 // deadheading that reaching a chosen edge costs (maze at 1 degree: 6 m gave 13.7 km, 3 m 16.5 km).
 constexpr double kSetupMetres = 6.0;
-// Metres between the sample points of the per-component area estimates of the chain.
-constexpr double kChainSpacing = 0.05;
+// Metres between the sample points of the chain's estimates: each component's area and
+// each one-way edge's worth (with every one-way edge worked out, 0.05 took 6 s more
+// planning summed over paper.yaml than 0.1, for within 0.0002 of W the same but cave at 3
+// degrees, +0.0022 against +0.0007).
+constexpr double kChainSpacing = 0.1;
+// One-way edges of a component whose worth the chain works out: the most promising. Each
+// is a count over its region, and open at 1.5 degrees has 981,000 one-way edges: working
+// them all out took 10 s more planning summed over paper.yaml than 32 each, for up to
+// +0.004 of W more on a run (cave at 4 degrees), +0.0007 on most.
+constexpr std::size_t kChainArcs = 32;
 // Edges from one source to one face whose headings differ by at most this share of
 // theta_max sweep the same band but for slivers: one stands for all when choosing.
 constexpr double kSameSweep = 0.125;
@@ -258,54 +266,34 @@ struct Chain {
 // Longest path in the DAG of components from the best of `starts` (or from the best
 // component when `starts` is empty), weighted by each component's coverable area (the
 // union of its edges' regions on a coarse grid; overlaps between components are not
-// subtracted). When no component a given start reaches has any, by the one-way edges' own
-// regions: crossing them covers too, and at a cramped start at a large error (every
-// component reached a single node) they are all a plan has.
+// subtracted) and by what its one-way edges cover that no component does. When no
+// component a given start reaches has any, by the one-way edges' own regions: crossing
+// them covers too, and at a cramped start at a large error (every component reached a
+// single node) they are all a plan has.
 Chain choose_chain(const RouteInputs& in, const RouteGraph& route, const ComponentLists& lists,
                    const std::vector<char>& representative, const std::vector<int>& starts) {
   const SegmentGraph& g = in.graph;
   const auto n = static_cast<std::size_t>(route.components);
   std::vector<double> area(n, 0.0);
-  std::size_t with_edges = 0;
-  const auto is_edge = [&](std::size_t a) { return route.arcs[a].edge >= 0; };
-  for (std::size_t c = 0; c < n; ++c)
-    with_edges += std::any_of(lists.arcs[c].begin(), lists.arcs[c].end(), is_edge) ? 1 : 0;
-  CoverageGrid grid(in.map.environment(), kChainSpacing);
   const auto is_marked = [&](std::size_t a) {
-    return is_edge(a) && representative[static_cast<std::size_t>(route.arcs[a].edge)];
+    return route.arcs[a].edge >= 0 && representative[static_cast<std::size_t>(route.arcs[a].edge)];
   };
-  // The component with the most such edges (the first of those) is marked last, and only
-  // until its area exceeds all the others' together: then every chain through it beats
-  // every chain that avoids it, and chains through it differ only in the other
-  // components, so the chain is the one its whole area gives (areas are sample counts,
-  // exact in doubles). Usually one component holds nearly every edge (maze at 0.5
-  // degrees: 1.6 s of marking for the chain before).
-  std::size_t largest = 0, largest_count = 0;
+  // Each component's area: its marked edges' regions on a coarse grid, each marked only
+  // where it adds something (a covered region is rejected by the grid's full chunks,
+  // without working out its rows). `all` is the union over the components.
+  CoverageGrid grid(in.map.environment(), kChainSpacing);
+  CoverageGrid all(in.map.environment(), kChainSpacing);
   for (std::size_t c = 0; c < n; ++c) {
-    const auto count = static_cast<std::size_t>(std::count_if(lists.arcs[c].begin(), lists.arcs[c].end(), is_marked));
-    if (count > largest_count) largest = c, largest_count = count;
-  }
-  double others = 0.0;
-  for (std::size_t c = 0; c < n; ++c) {
-    if (with_edges == 1) {  // one component with a cycle: its area orders nothing
-      area[c] = std::any_of(lists.arcs[c].begin(), lists.arcs[c].end(), is_edge) ? 1.0 : 0.0;
-      continue;
-    }
-    if (c == largest) continue;
-    grid.clear();
-    for (const std::size_t a : lists.arcs[c])
-      if (is_marked(a)) grid.mark(in.regions(static_cast<std::size_t>(route.arcs[a].edge)));
-    area[c] = static_cast<double>(grid.covered());
-    others += area[c];
-  }
-  if (with_edges != 1 && n > 0) {
-    grid.clear();
-    for (const std::size_t a : lists.arcs[largest]) {
+    bool cleared = false;
+    for (const std::size_t a : lists.arcs[c]) {
       if (!is_marked(a)) continue;
-      grid.mark(in.regions(static_cast<std::size_t>(route.arcs[a].edge)));
-      if (static_cast<double>(grid.covered()) > others) break;
+      if (!cleared) grid.clear(), cleared = true;
+      const StepRegion r = in.regions(static_cast<std::size_t>(route.arcs[a].edge));
+      if (grid.count_uncovered(r, 1) > 0) grid.mark(r);
     }
-    area[largest] = static_cast<double>(grid.covered());
+    if (!cleared) continue;
+    area[c] = static_cast<double>(grid.covered());
+    all.mark(grid);
   }
   const auto component_of = [&](int node) { return static_cast<std::size_t>(route.component[static_cast<std::size_t>(node)]); };
   std::vector<std::vector<std::size_t>> out(n);
@@ -313,15 +301,36 @@ Chain choose_chain(const RouteInputs& in, const RouteGraph& route, const Compone
     if (component_of(route.arcs[a].tail) != component_of(route.arcs[a].head)) out[component_of(route.arcs[a].tail)].push_back(a);
   // Longest paths in the DAG (successors are numbered higher: topological order), worth
   // own(c) per component and arc_worth(a) per one-way edge; a path goes on only into what
-  // is worth something. Then the best beginning: among `starts`, or anywhere.
+  // is worth something. Of a component's one-way edges only the `cap` most promising are
+  // worked out: by promise(a) (about the most arc_worth(a) can be) plus the best of what
+  // they lead to, ties by their order. Then the best beginning: among `starts`, or anywhere.
   std::vector<double> best(n, 0.0);
   std::vector<int> next(n, -1);
   std::vector<std::size_t> via(n, 0);
-  const auto longest = [&](const auto& own, const auto& arc_worth) {
+  std::vector<std::pair<double, std::size_t>> ranked;  // (promise, position in out[c])
+  const auto longest = [&](const auto& own, const auto& arc_worth, const auto& promise, std::size_t cap) {
     for (std::size_t c = n; c-- > 0;) {
       best[c] = own(c);
       next[c] = -1;
-      for (const std::size_t a : out[c]) {
+      ranked.clear();
+      for (std::size_t k = 0; k < out[c].size(); ++k) {
+        const std::size_t a = out[c][k];
+        ranked.push_back({out[c].size() > cap ? promise(a) + best[component_of(route.arcs[a].head)] : 0.0, k});
+      }
+      if (ranked.size() > cap) {
+        // The arc into the best onward component (the first such) is always worked out, so
+        // the chain is worth at least what it is without the one-way edges' worth.
+        std::size_t first_best = 0;
+        for (std::size_t k = 1; k < out[c].size(); ++k)
+          if (best[component_of(route.arcs[out[c][k]].head)] > best[component_of(route.arcs[out[c][first_best]].head)]) first_best = k;
+        ranked[first_best].first = std::numeric_limits<double>::infinity();
+        const auto more_promising = [](const auto& x, const auto& y) { return x.first != y.first ? x.first > y.first : x.second < y.second; };
+        std::partial_sort(ranked.begin(), ranked.begin() + static_cast<std::ptrdiff_t>(cap), ranked.end(), more_promising);
+        ranked.resize(cap);
+        std::sort(ranked.begin(), ranked.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
+      }
+      for (const auto& [promised, k] : ranked) {
+        const std::size_t a = out[c][k];
         const std::size_t d = component_of(route.arcs[a].head);
         const double onward = arc_worth(a) + best[d];
         if (onward <= 0.0) continue;
@@ -341,7 +350,19 @@ Chain choose_chain(const RouteInputs& in, const RouteGraph& route, const Compone
     for (const int k : starts) consider(static_cast<std::size_t>(k));
     return first;
   };
-  int c = longest([&](std::size_t k) { return area[k]; }, [](std::size_t) { return 0.0; });
+  // A one-way edge is worth the samples of its region that no component's area holds:
+  // crossing it covers them on the way (maze at 3 degrees without a start: seven one-way
+  // bounces into the largest component, +0.0075 of W). Its promise: the samples of the
+  // stadium that holds its region.
+  const auto worth = [&](std::size_t a) {
+    return static_cast<double>(all.count_uncovered(in.regions(a), std::numeric_limits<std::size_t>::max()));
+  };
+  const auto stadium = [&](std::size_t a) {
+    const StepRegion r = in.regions(a);
+    const double length = std::min((r.q2 - r.p).norm(), (r.p2 - r.q).norm());
+    return (2.0 * r.rho * length + std::numbers::pi * r.rho * r.rho) / (kChainSpacing * kChainSpacing);
+  };
+  int c = longest([&](std::size_t k) { return area[k]; }, worth, stadium, kChainArcs);
   if (c >= 0 && best[static_cast<std::size_t>(c)] <= 0.0 && !starts.empty()) {
     // No component the start reaches has area: the longest chain by its one-way edges' own
     // regions (samples on the same grid) instead, counted only where the start reaches.
@@ -356,7 +377,7 @@ Chain choose_chain(const RouteInputs& in, const RouteGraph& route, const Compone
       double samples = 0.0;
       for (std::size_t r = 0; r < rows.c0.size(); ++r) samples += std::max(0, rows.c1[r] - rows.c0[r] + 1);
       return samples;
-    });
+    }, [](std::size_t) { return 0.0; }, std::numeric_limits<std::size_t>::max());
   }
   Chain chain;
   if (c < 0) return chain;

@@ -2,7 +2,8 @@
 // step from the image of the previous one, is far shorter than Algorithm 1's route over
 // the same graph and covers as much within its tolerance, keeps its budgets exactly, and
 // gives the same plan on 1, 2 and 4 threads; on an open floor it keeps the slivers; a door
-// between two rooms is passed; a start among components of one node still moves.
+// between two rooms is passed; a start among components of one node still moves; one-way
+// edges count for what they cover on the way.
 #include "planner/plan/planner.h"
 
 #include "planner/graph/graph_builder.h"
@@ -317,6 +318,19 @@ TEST(TourRouter, AStartWhoseComponentsAreSingleNodesStillMoves) {
   ASSERT_FALSE(r.steps.empty());
   EXPECT_GT(r.coverage_ratio, 0.0);
   EXPECT_EQ(simulator_violations(map.environment, options, r), 0);
+}
+
+TEST(TourRouter, WithoutAStartOneWayBouncesCoverOnTheWayIntoTheLargestComponent) {
+  // The maze at 3 degrees without a start: the central corridor is covered only by edges
+  // from nodes the largest component cannot reach. The chain counts what one-way edges
+  // cover beyond every component's area, so it begins upstream and bounces in through
+  // several single-node components (0.9082 of W when one-way edges were worth nothing).
+  const Environment env = load("maps/maze.yaml");
+  const PlannerOptions options = options_at(3.0, RouterKind::kTour);
+  const PlanResult r = plan_coverage(env, options);
+  EXPECT_GE(r.components_visited, 5u);
+  EXPECT_GT(r.coverage_ratio, 0.912);
+  EXPECT_EQ(simulator_violations(env, options, r), 0);
 }
 
 TEST(TourRouter, BadSettingsAreRefused) {

@@ -362,15 +362,20 @@ Chain choose_chain(const RouteInputs& in, const RouteGraph& route, const Compone
     const double length = std::min((r.q2 - r.p).norm(), (r.p2 - r.q).norm());
     return (2.0 * r.rho * length + std::numbers::pi * r.rho * r.rho) / (kChainSpacing * kChainSpacing);
   };
-  int c = longest([&](std::size_t k) { return area[k]; }, worth, stadium, kChainArcs);
-  if (c >= 0 && best[static_cast<std::size_t>(c)] <= 0.0 && !starts.empty()) {
+  // The components a given start reaches.
+  std::vector<char> reached(n, starts.empty() ? 1 : 0);
+  for (const int k : starts) reached[static_cast<std::size_t>(k)] = 1;
+  for (std::size_t k = 0; k < n; ++k)  // topological order: every predecessor first
+    if (reached[k])
+      for (const std::size_t a : out[k]) reached[component_of(route.arcs[a].head)] = 1;
+  bool any_area = false;
+  for (std::size_t k = 0; k < n; ++k) any_area = any_area || (reached[k] && area[k] > 0.0);
+  int c = -1;
+  if (any_area || starts.empty()) {
+    c = longest([&](std::size_t k) { return area[k]; }, worth, stadium, kChainArcs);
+  } else {
     // No component the start reaches has area: the longest chain by its one-way edges' own
     // regions (samples on the same grid) instead, counted only where the start reaches.
-    std::vector<char> reached(n, 0);
-    for (const int k : starts) reached[static_cast<std::size_t>(k)] = 1;
-    for (std::size_t k = 0; k < n; ++k)  // topological order: every predecessor first
-      if (reached[k])
-        for (const std::size_t a : out[k]) reached[component_of(route.arcs[a].head)] = 1;
     c = longest([](std::size_t) { return 0.0; }, [&](std::size_t a) {
       if (!reached[component_of(route.arcs[a].tail)]) return 0.0;
       const CoverageGrid::SampleRows rows = grid.rows_of(in.regions(a));

@@ -104,13 +104,15 @@ CoverageProgression::CoverageProgression(const SavedPlan& plan, int threads, boo
     tile_size_ = size;
     for (int j = 0; j < kTiles; ++j)
       for (int i = 0; i < kTiles; ++i) {
-        Tile tile{.union_so_far = GrowingUnion(lo, hi)};
-        tile.lo = lo + Vec2(i * size.x(), j * size.y());
-        tile.hi = lo + Vec2((i + 1) * size.x(), (j + 1) * size.y());
-        if (i + 1 == kTiles) tile.hi.x() = hi.x();
-        if (j + 1 == kTiles) tile.hi.y() = hi.y();
-        tile.ring = {tile.lo, {tile.hi.x(), tile.lo.y()}, tile.hi, {tile.lo.x(), tile.hi.y()}};
-        tiles_.push_back(std::move(tile));
+        const Vec2 tile_lo = lo + Vec2(i * size.x(), j * size.y());
+        Vec2 tile_hi = lo + Vec2((i + 1) * size.x(), (j + 1) * size.y());
+        if (i + 1 == kTiles) tile_hi.x() = hi.x();
+        if (j + 1 == kTiles) tile_hi.y() = hi.y();
+        tiles_.push_back(Tile{.lo = tile_lo,
+                              .hi = tile_hi,
+                              .ring = {tile_lo, {tile_hi.x(), tile_lo.y()}, tile_hi, {tile_lo.x(), tile_hi.y()}},
+                              .union_so_far = GrowingUnion(lo, hi),
+                              .covered = {}});
       }
   }
 

@@ -31,8 +31,8 @@ constexpr double kSetupMetres = 6.0;
 constexpr double kChainSpacing = 0.1;
 // One-way edges of a component whose worth the chain works out: the most promising. Each
 // is a count over its region, and open at 1.5 degrees has 981,000 one-way edges: working
-// them all out took 10 s more planning summed over paper.yaml than 32 each, for up to
-// +0.004 of W more on a run (cave at 4 degrees), +0.0007 on most.
+// them all out took 9 s more planning summed over paper.yaml than 32 each, for up to
+// +0.0015 of W more on a run (open at 2.5 degrees), under +0.0005 on most.
 constexpr std::size_t kChainArcs = 32;
 // Edges from one source to one face whose headings differ by at most this share of
 // theta_max sweep the same band but for slivers: one stands for all when choosing.
@@ -351,9 +351,9 @@ Chain choose_chain(const RouteInputs& in, const RouteGraph& route, const Compone
     return first;
   };
   // A one-way edge is worth the samples of its region that no component's area holds:
-  // crossing it covers them on the way (maze at 3 degrees without a start: seven one-way
-  // bounces into the largest component, +0.0075 of W). Its promise: the samples of the
-  // stadium that holds its region.
+  // crossing it covers them on the way (maze at 3 degrees without a start: one-way bounces
+  // through single nodes into the largest component, +0.0077 of W). Its promise: the
+  // samples of the stadium that holds its region.
   const auto worth = [&](std::size_t a) {
     return static_cast<double>(all.count_uncovered(in.regions(a), std::numeric_limits<std::size_t>::max()));
   };

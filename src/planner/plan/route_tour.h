@@ -5,8 +5,9 @@
 // 1. Chain: the components form a DAG (an edge between two components is one-way); the
 //    chain from the start's component (of the nodes holding a given start, the one where
 //    the best chain begins) is a longest path in it weighted by each component's coverable
-//    area (leaving the start's component when that covers more); when nothing a given
-//    start reaches has any, by the one-way edges' own regions.
+//    area and by what each one-way edge covers beyond every component's area (leaving the
+//    start's component when that covers more); when nothing a given start reaches has any
+//    area, by the one-way edges' own regions.
 // 2. Choice: the edges of the chain's components, in order of estimated new area per
 //    metre, are taken when they add coverage (the coverage grid, as Algorithm 1 asks), then
 //    dropped again, least useful first, while the coverage given up stays within the

@@ -224,7 +224,9 @@ TEST(SegmentGraph, AGivenStartBuildsTheOutEdgesOfTheNodesItReachesOnly) {
         options.reach_from = start;
         const SegmentGraph part = SegmentGraph::build(rays, nodes, options);
         std::vector<int> seeds = nodes_holding(whole.nodes(), cs, start);
-        if (start.face < 0) EXPECT_TRUE(seeds.empty());
+        if (start.face < 0) {
+          EXPECT_TRUE(seeds.empty());
+        }
         if (seeds.empty())
           for (const Edge& e : whole.edges_from(rays, start, -1, theta)) seeds.push_back(e.target);
         std::vector<char> reached(whole.nodes().size(), 0);

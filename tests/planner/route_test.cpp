@@ -277,7 +277,9 @@ TEST(Routers, AStartsReachAloneGivesTheSamePlanAsTheWholeGraph) {
                                  (router == RouterKind::kTour ? "tour" : "Algorithm 1");
         EXPECT_EQ(part_start, whole_start) << what;
         EXPECT_EQ(part_steps, whole_steps) << what;
-        if (router == RouterKind::kTour) EXPECT_FALSE(whole_steps.empty()) << what;
+        if (router == RouterKind::kTour) {
+          EXPECT_FALSE(whole_steps.empty()) << what;
+        }
       }
     }
   }

@@ -41,7 +41,7 @@ struct GraphOptions {
   // targets of its safe first steps), then every edge's target and every node holding a
   // node reached (a robot in a segment is in every segment holding it). No plan from
   // this start leaves them, so its plans are the same as on the whole graph.
-  std::optional<StateSegment> reach_from;
+  std::optional<StateSegment> reach_from{};
 };
 
 // The nodes on the face of `at` holding its point at.p (within the tolerance of C),

@@ -21,12 +21,16 @@ class EdgeRegions {
   StepRegion operator()(std::size_t e) const {
     const Edge& edge = graph_->edges()[e];
     const Node& from = graph_->nodes()[static_cast<std::size_t>(edge.source)];
+    return StepRegion{from.p, from.q, edge.p, edge.q, radius(e)};
+  }
+  // The radius of edge `e`'s region (metres): rho, less a sub-arc's sagitta.
+  double radius(std::size_t e) const {
+    const Edge& edge = graph_->edges()[e];
+    const Node& from = graph_->nodes()[static_cast<std::size_t>(edge.source)];
     const bool from_arc = graph_->on_arc(edge.source);
     const bool to_arc = graph_->on_arc(edge.target);
-    const double r = from_arc || to_arc
-                         ? arc_step_radius(rho_, (from.q - from.p).norm(), from_arc, (edge.q - edge.p).norm(), to_arc)
-                         : rho_;
-    return StepRegion{from.p, from.q, edge.p, edge.q, r};
+    return from_arc || to_arc ? arc_step_radius(rho_, (from.q - from.p).norm(), from_arc, (edge.q - edge.p).norm(), to_arc)
+                              : rho_;
   }
   double robot_radius() const { return rho_; }
 

@@ -26,13 +26,13 @@ namespace {
 constexpr double kSetupMetres = 6.0;
 // Metres between the sample points of the chain's estimates: each component's area and
 // each one-way edge's worth (with every one-way edge worked out, 0.05 took 6 s more
-// planning summed over paper.yaml than 0.1, for within 0.0002 of W the same but cave at 3
-// degrees, +0.0022 against +0.0007).
+// planning summed over paper.yaml than 0.1, for within 0.0002 of W the same but cave and
+// maze at 3 degrees: +0.0022 against +0.0007, +0.0074 against +0.0078).
 constexpr double kChainSpacing = 0.1;
 // One-way edges of a component whose worth the chain works out: the most promising. Each
 // is a count over its region, and open at 1.5 degrees has 981,000 one-way edges: working
 // them all out took 9 s more planning summed over paper.yaml than 32 each, for up to
-// +0.0015 of W more on a run (open at 2.5 degrees), under +0.0005 on most.
+// +0.0015 of W more on a run (open at 2.5 degrees), under +0.0005 on 24 of the 36.
 constexpr std::size_t kChainArcs = 32;
 // Edges from one source to one face whose headings differ by at most this share of
 // theta_max sweep the same band but for slivers: one stands for all when choosing.
@@ -357,21 +357,24 @@ Chain choose_chain(const RouteInputs& in, const RouteGraph& route, const Compone
   const auto worth = [&](std::size_t a) {
     return static_cast<double>(all.count_uncovered(in.regions(a), std::numeric_limits<std::size_t>::max()));
   };
-  const auto stadium = [&](std::size_t a) {
-    const StepRegion r = in.regions(a);
-    const double length = std::min((r.q2 - r.p).norm(), (r.p2 - r.q).norm());
-    return (2.0 * r.rho * length + std::numbers::pi * r.rho * r.rho) / (kChainSpacing * kChainSpacing);
+  const auto stadium = [&](std::size_t a) {  // Stad(p, q2) or Stad(q, p2), the shorter (no StepRegion built)
+    const Edge& edge = g.edges()[a];
+    const Node& from = g.nodes()[static_cast<std::size_t>(edge.source)];
+    const double r = in.regions.radius(a);
+    const double length = std::min((edge.q - from.p).norm(), (edge.p - from.q).norm());
+    return (2.0 * r * length + std::numbers::pi * r * r) / (kChainSpacing * kChainSpacing);
   };
-  // The components a given start reaches.
-  std::vector<char> reached(n, starts.empty() ? 1 : 0);
+  // The components a given start reaches, and whether any of them has area.
+  std::vector<char> reached(n, 0);
+  bool areas = starts.empty();
   for (const int k : starts) reached[static_cast<std::size_t>(k)] = 1;
-  for (std::size_t k = 0; k < n; ++k)  // topological order: every predecessor first
-    if (reached[k])
+  for (std::size_t k = 0; k < n && !starts.empty(); ++k)  // topological order: every predecessor first
+    if (reached[k]) {
+      areas = areas || area[k] > 0.0;
       for (const std::size_t a : out[k]) reached[component_of(route.arcs[a].head)] = 1;
-  bool any_area = false;
-  for (std::size_t k = 0; k < n; ++k) any_area = any_area || (reached[k] && area[k] > 0.0);
+    }
   int c = -1;
-  if (any_area || starts.empty()) {
+  if (areas) {
     c = longest([&](std::size_t k) { return area[k]; }, worth, stadium, kChainArcs);
   } else {
     // No component the start reaches has area: the longest chain by its one-way edges' own

@@ -1,8 +1,11 @@
 # Purpose: GitHub Actions workflow that runs the paper batch every night (and on demand),
-# keeps its result directory and index.html as artifacts, compares it with the committed
-# baseline (reports/baselines/summary.csv) and publishes the comparison as the job summary.
-# The job fails when a run lost more coverage than the tolerance. Copy to
-# .github/workflows/ to use it.
+# twice: with the default planner (configs/paper.yaml) and with the paper's own graph and
+# router (configs/paper-reference.yaml, the fidelity runs). It keeps the result directories
+# and index.html as artifacts, compares each with its committed baseline
+# (reports/baselines/summary.csv, reports/baselines/paper-reference.csv) and publishes the
+# comparisons as the job summary. The job fails when a default run lost more coverage than
+# the tolerance, or when a fidelity run lost any (beyond 1e-6: the paper's plans must not
+# drift). Copy to .github/workflows/ to use it.
 name: nightly
 on:
   schedule:
@@ -19,6 +22,9 @@ jobs:
       - run: ci/setup && ci/build
       - name: paper batch
         run: build/surecover batch configs/paper.yaml --out out/paper
+      - name: paper batch, the paper's graph and router
+        if: always()
+        run: build/surecover batch configs/paper-reference.yaml --out out/paper-reference
       - uses: actions/upload-artifact@v4
         if: always()
         with:
@@ -29,6 +35,11 @@ jobs:
         with:
           name: paper-index
           path: out/paper/index.html
+      - uses: actions/upload-artifact@v4
+        if: always()
+        with:
+          name: paper-reference-results
+          path: out/paper-reference
       - name: compare with the baseline
         run: build/surecover diff reports/baselines/summary.csv out/paper --markdown out/diff.md --html out/diff.html; status=$?; cat out/diff.md >> "$GITHUB_STEP_SUMMARY"; exit $status
         shell: bash {0}
@@ -37,3 +48,12 @@ jobs:
         with:
           name: paper-diff
           path: out/diff.html
+      - name: compare the paper's planner with its baseline
+        if: always()
+        run: build/surecover diff reports/baselines/paper-reference.csv out/paper-reference --tolerance 1e-6 --markdown out/diff-reference.md --html out/diff-reference.html; status=$?; cat out/diff-reference.md >> "$GITHUB_STEP_SUMMARY"; exit $status
+        shell: bash {0}
+      - uses: actions/upload-artifact@v4
+        if: always()
+        with:
+          name: paper-reference-diff
+          path: out/diff-reference.html

@@ -67,6 +67,31 @@ TEST(BatchConfig, PaperConfigIsTheExperimentOfThePaper) {
   EXPECT_EQ(*c.output_dir, fs::path(repo_path("out/paper")).lexically_normal());
 }
 
+// The fidelity runs: the same jobs as paper.yaml, planned by the paper's graph and router.
+TEST(BatchConfig, PaperReferenceConfigIsThePaperExperimentWithThePapersPlanner) {
+  const BatchConfig paper = read_batch_config(repo_path("configs/paper.yaml"));
+  const BatchConfig reference = read_batch_config(repo_path("configs/paper-reference.yaml"));
+  EXPECT_EQ(reference.name, "paper-reference");
+  ASSERT_EQ(reference.environments.size(), paper.environments.size());
+  for (std::size_t i = 0; i < paper.environments.size(); ++i) {
+    const EnvironmentSpec& p = paper.environments[i];
+    const EnvironmentSpec& r = reference.environments[i];
+    SCOPED_TRACE(p.name);
+    EXPECT_EQ(r.name, p.name);
+    EXPECT_EQ(r.map, p.map);
+    EXPECT_EQ(r.start, p.start);
+    EXPECT_EQ(r.radius, p.radius);
+    EXPECT_EQ(r.theta_max_deg, p.theta_max_deg);
+    EXPECT_EQ(values(r.layers), values(p.layers));
+    EXPECT_EQ(p.graph, GraphKind::kAdaptive);
+    EXPECT_EQ(p.route.router, RouterKind::kTour);
+    EXPECT_EQ(r.graph, GraphKind::kPaper);
+    EXPECT_EQ(r.route.router, RouterKind::kPaper);
+  }
+  ASSERT_TRUE(reference.output_dir);
+  EXPECT_EQ(*reference.output_dir, fs::path(repo_path("out/paper-reference")).lexically_normal());
+}
+
 TEST(BatchConfig, SmokeConfigParsesWithItsOverrides) {
   const BatchConfig c = read_batch_config(repo_path("configs/smoke.yaml"));
   EXPECT_EQ(c.name, "smoke");

@@ -85,15 +85,41 @@ TEST(CiExamples, NightlyWorkflowRunsThePaperBatchAndDiffsAgainstTheBaseline) {
   EXPECT_NE(commands.find("exit $status"), std::string::npos);  // a regression fails the job
   EXPECT_NE(std::find(artifacts.begin(), artifacts.end(), "out/paper"), artifacts.end());
   EXPECT_NE(std::find(artifacts.begin(), artifacts.end(), "out/paper/index.html"), artifacts.end());
+  // The fidelity runs: the paper's graph and router, against their own baseline, strictly.
+  EXPECT_NE(commands.find("build/surecover batch configs/paper-reference.yaml --out out/paper-reference"),
+            std::string::npos);
+  EXPECT_NE(commands.find("build/surecover diff reports/baselines/paper-reference.csv out/paper-reference --tolerance 1e-6"),
+            std::string::npos);
+  EXPECT_NE(std::find(artifacts.begin(), artifacts.end(), "out/paper-reference"), artifacts.end());
   EXPECT_TRUE(fs::exists(testing::repo_path("ci/setup")));
   EXPECT_TRUE(fs::exists(testing::repo_path("configs/paper.yaml")));
-  // The committed baseline reads, and compares equal to itself.
-  const std::string baseline = testing::repo_path("reports/baselines/summary.csv");
-  const fs::path md = fs::temp_directory_path() / ("surecover-nightly-" + std::to_string(::getpid()) + ".md");
-  EXPECT_EQ(run(std::string(SURECOVER_BINARY) + " diff '" + baseline + "' '" + baseline + "' --quiet --markdown '" +
-                md.string() + "'"), 0);
-  EXPECT_NE(io::read_file(md).find("**OK: no changes (36 runs matched)**"), std::string::npos);
-  fs::remove(md);
+  EXPECT_TRUE(fs::exists(testing::repo_path("configs/paper-reference.yaml")));
+  // Each committed baseline reads, compares equal to itself, and was made by the planner its
+  // config names (the graph and route columns of every run).
+  const struct {
+    const char* file;
+    const char* planner;  // ",<graph>,<route>," of each row
+  } baselines[] = {{"reports/baselines/summary.csv", ",adaptive,tour,"},
+                   {"reports/baselines/paper-reference.csv", ",paper,paper,"}};
+  for (const auto& b : baselines) {
+    SCOPED_TRACE(b.file);
+    const std::string baseline = testing::repo_path(b.file);
+    const fs::path md = fs::temp_directory_path() / ("surecover-nightly-" + std::to_string(::getpid()) + ".md");
+    EXPECT_EQ(run(std::string(SURECOVER_BINARY) + " diff '" + baseline + "' '" + baseline + "' --quiet --markdown '" +
+                  md.string() + "'"), 0);
+    EXPECT_NE(io::read_file(md).find("**OK: no changes (36 runs matched)**"), std::string::npos);
+    fs::remove(md);
+    const std::string rows = io::read_file(baseline);
+    std::size_t lines = 0, by_planner = 0;
+    for (std::size_t at = rows.find('\n'); at != std::string::npos && at + 1 < rows.size(); at = rows.find('\n', at + 1)) {
+      const std::size_t end = rows.find('\n', at + 1);
+      const std::string line = rows.substr(at + 1, end == std::string::npos ? std::string::npos : end - at - 1);
+      ++lines;
+      by_planner += line.find(b.planner) != std::string::npos;
+    }
+    EXPECT_EQ(lines, 36u);
+    EXPECT_EQ(by_planner, 36u);
+  }
 }
 
 }  // namespace

@@ -27,7 +27,9 @@ std::string row_html(const SummaryRow& r) {
 std::string diff_html(const DiffResult& d, const DiffHtmlOptions& options) {
   std::string out = page_head("surecover diff");
   out += "<h1>surecover diff</h1>\n<dl class=\"meta\">\n" + side_html("OLD", d.old_side) + side_html("NEW", d.new_side) +
-         "<dt>tolerance</dt><dd>" + fixed(d.tolerance, 4) + " of coverage ratio</dd>\n</dl>\n";
+         "<dt>tolerance</dt><dd>" + fixed(d.tolerance, 4) + " of coverage ratio" +
+         (d.length_tolerance ? ", plans up to " + percent_text(*d.length_tolerance) + " longer" : std::string()) +
+         "</dd>\n</dl>\n";
   out += std::string("<p id=\"verdict\"><strong>") + (d.regressions() > 0 ? "Regression: " : "OK: ") +
          escape_html(verdict(d)) + "</strong></p>\n";
 

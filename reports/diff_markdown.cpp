@@ -56,7 +56,7 @@ std::string diff_markdown(const DiffResult& d) {
     for (const RunDiff* r : shown) {
       out += "|";
       std::vector<std::string> cells = diff_cells(*r);
-      if (r->regression) cells.back() = "**regression**";
+      if (r->regression) cells.back() = "**" + cells.back() + "**";
       for (const std::string& c : cells) {
         out += ' ';
         out += cell(c);
@@ -96,7 +96,8 @@ std::string diff_text(const DiffResult& d) {
   for (const RunDiff& r : d.runs) {
     if (!r.changed) continue;
     const std::vector<std::string> c = diff_cells(r);
-    out += (r.regression ? "regression: " : "changed: ") + run_name(r.new_row) + ": coverage " + c[2] + " -> " + c[3];
+    out += (r.coverage_regression ? "regression: " : r.length_regression ? "longer plan: " : "changed: ") +
+           run_name(r.new_row) + ": coverage " + c[2] + " -> " + c[3];
     if (!c[4].empty()) out += " (" + c[4] + ")";
     if (!c[5].empty()) out += ", steps " + c[5];
     if (!c[6].empty()) out += ", plan length " + c[6] + " m";

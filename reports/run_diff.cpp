@@ -70,6 +70,7 @@ DiffResult diff_results(const ResultInput& old_in, const ResultInput& new_in, co
   d.old_side = side_of(old_in);
   d.new_side = side_of(new_in);
   d.tolerance = options.tolerance;
+  d.length_tolerance = options.length_tolerance;
 
   for (const auto* in : {&old_in, &new_in}) {
     const std::string which = in == &old_in ? "OLD" : "NEW";
@@ -107,7 +108,10 @@ DiffResult diff_results(const ResultInput& old_in, const ResultInput& new_in, co
     const auto wo = old_in.wall_s.find(key), wn = new_in.wall_s.find(key);
     if (wo != old_in.wall_s.end() && wn != new_in.wall_s.end() && wo->second > 0.0)
       r.runtime_ratio = wn->second / wo->second;
-    r.regression = o.ok() && (!n.ok() || new_ratio - old_ratio < -options.tolerance);
+    r.coverage_regression = o.ok() && (!n.ok() || new_ratio - old_ratio < -options.tolerance);
+    r.length_regression = options.length_tolerance && o.ok() && n.ok() && o.plan_length && n.plan_length &&
+                          *o.plan_length > 0.0 && *n.plan_length > *o.plan_length * (1.0 + *options.length_tolerance);
+    r.regression = r.coverage_regression || r.length_regression;
     r.changed = o.status != n.status || !same(o.coverage_ratio, n.coverage_ratio) || o.steps != n.steps ||
                 !same(o.plan_length, n.plan_length) || o.nodes != n.nodes || o.edges != n.edges ||
                 !same(o.ccr_area, n.ccr_area) || !same(o.free_area, n.free_area) ||

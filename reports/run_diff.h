@@ -15,6 +15,9 @@ namespace surecover::reports {
 
 struct DiffOptions {
   double tolerance = 0.005;  // a run regresses when its coverage ratio drops by more
+  // ... or, when set, when its plan grows by more than this share of the old plan length
+  // (0.1: more than 10 % longer; both runs ok, the old plan longer than 0 m).
+  std::optional<double> length_tolerance;
   bool areas = true;         // compute gained/lost regions from the two ccr.wkt
 };
 
@@ -29,7 +32,9 @@ struct RunDiff {
   std::string area_note;                 // why there is no area (bare summary, failed run, ...)
   Polygon environment;                   // W (new side's plan.json, else old) when the regions differ
   MultiPolygon new_region;               // the new side's region when the regions differ
-  bool regression = false;               // ratio dropped by more than the tolerance, or ok -> failed
+  bool coverage_regression = false;      // ratio dropped by more than the tolerance, or ok -> failed
+  bool length_regression = false;        // plan longer than the length tolerance allows
+  bool regression = false;               // either of the two
   bool changed = false;                  // any field of the two rows differs, or the region does
 };
 
@@ -50,6 +55,7 @@ struct Side {
 struct DiffResult {
   Side old_side, new_side;
   double tolerance = 0.0;
+  std::optional<double> length_tolerance;
   std::vector<RunDiff> runs;             // matched, in the new side's order
   std::vector<SummaryRow> only_old, only_new;
   std::vector<EnvironmentDiff> environments;  // present on both sides with a different map or parameters

@@ -4,8 +4,8 @@
 # and index.html as artifacts, compares each with its committed baseline
 # (reports/baselines/summary.csv, reports/baselines/paper-reference.csv) and publishes the
 # comparisons as the job summary. The job fails when a default run lost more coverage than
-# the tolerance, or when a fidelity run lost any (beyond 1e-6: the paper's plans must not
-# drift). Copy to .github/workflows/ to use it.
+# the tolerance or its plan grew by more than 10 %, or when a fidelity run lost any coverage
+# (beyond 1e-6: the paper's plans must not drift). Copy to .github/workflows/ to use it.
 name: nightly
 on:
   schedule:
@@ -41,7 +41,7 @@ jobs:
           name: paper-reference-results
           path: out/paper-reference
       - name: compare with the baseline
-        run: build/surecover diff reports/baselines/summary.csv out/paper --markdown out/diff.md --html out/diff.html; status=$?; cat out/diff.md >> "$GITHUB_STEP_SUMMARY"; exit $status
+        run: build/surecover diff reports/baselines/summary.csv out/paper --markdown out/diff.md --html out/diff.html --length-tolerance 0.1; status=$?; cat out/diff.md >> "$GITHUB_STEP_SUMMARY"; exit $status
         shell: bash {0}
       - uses: actions/upload-artifact@v4
         if: always()

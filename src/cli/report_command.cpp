@@ -16,6 +16,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <thread>
 
 namespace surecover::cli {
@@ -27,6 +28,7 @@ struct DiffArgs {
   std::string old_path;
   std::string new_path;
   double tolerance = 0.005;
+  std::optional<double> length_tolerance;
   std::string html;
   std::string markdown;
   bool no_area = false;
@@ -37,10 +39,14 @@ int run_diff_command(const DiffArgs& args) {
   try {
     if (!std::isfinite(args.tolerance) || args.tolerance < 0.0 || args.tolerance >= 1.0)
       throw io::InputError("--tolerance: expected a coverage ratio in [0, 1), got " + std::to_string(args.tolerance));
+    if (args.length_tolerance && (!std::isfinite(*args.length_tolerance) || *args.length_tolerance < 0.0))
+      throw io::InputError("--length-tolerance: expected a share of the old plan length >= 0 (0.1: 10 % longer), got " +
+                           std::to_string(*args.length_tolerance));
     const reports::ResultInput old_result = reports::read_result_input(args.old_path);
     const reports::ResultInput new_result = reports::read_result_input(args.new_path);
     reports::DiffOptions options;
     options.tolerance = args.tolerance;
+    options.length_tolerance = args.length_tolerance;
     options.areas = !args.no_area;
     const reports::DiffResult diff = reports::diff_results(old_result, new_result, options);
     if (!args.markdown.empty()) io::write_file_atomically(args.markdown, reports::diff_markdown(diff));
@@ -131,11 +137,13 @@ void add_report_command(CLI::App& app, int& exit_code) {
 
 void add_diff_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<DiffArgs>();
-  CLI::App* cmd = app.add_subcommand("diff", "Compare two results (directories or summary.csv); exit 1 when a run lost coverage");
+  CLI::App* cmd = app.add_subcommand("diff", "Compare two results (directories or summary.csv); exit 1 when a run lost coverage (or, with --length-tolerance, its plan grew)");
   cmd->add_option("old", args->old_path, "Old result directory or summary.csv")->required();
   cmd->add_option("new", args->new_path, "New result directory or summary.csv")->required();
   cmd->add_option("--tolerance", args->tolerance, "Largest drop of a run's coverage ratio that is not a regression")
       ->capture_default_str();
+  cmd->add_option("--length-tolerance", args->length_tolerance,
+                  "Also a regression: a run's plan longer than the old one by more than this share of it (0.1: 10 %)");
   cmd->add_option("--html", args->html, "Also write the diff as a self-contained HTML page with pictures");
   cmd->add_option("--markdown", args->markdown, "Also write the diff as markdown (CI job summary, pull-request comment)");
   cmd->add_flag("--no-area", args->no_area, "Do not compare the certainly covered regions (ccr.wkt)");

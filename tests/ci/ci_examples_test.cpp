@@ -81,6 +81,7 @@ TEST(CiExamples, NightlyWorkflowRunsThePaperBatchAndDiffsAgainstTheBaseline) {
   EXPECT_NE(commands.find("build/surecover batch configs/paper.yaml --out out/paper"), std::string::npos);
   const std::string diff = "build/surecover diff reports/baselines/summary.csv out/paper --markdown out/diff.md";
   EXPECT_NE(commands.find(diff), std::string::npos);
+  EXPECT_NE(commands.find("--html out/diff.html --length-tolerance 0.1;"), std::string::npos);  // short plans stay short
   EXPECT_NE(commands.find("cat out/diff.md >> \"$GITHUB_STEP_SUMMARY\""), std::string::npos);
   EXPECT_NE(commands.find("exit $status"), std::string::npos);  // a regression fails the job
   EXPECT_NE(std::find(artifacts.begin(), artifacts.end(), "out/paper"), artifacts.end());

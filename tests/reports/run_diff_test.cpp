@@ -1,5 +1,5 @@
 // Purpose: `surecover diff` on copies of the smoke batch: identical results, one ratio
-// lowered by 0.05, a missing run, a changed map hash, a changed region (gained/lost area
+// lowered by 0.05, a plan made longer (with and without a length tolerance), a missing run, a changed map hash, a changed region (gained/lost area
 // and its picture), a bare summary.csv side, and bad input.
 #include "io/atomic_file.h"
 #include "reports/reports_test_support.h"
@@ -96,6 +96,45 @@ TEST_F(Diff, LoweredRatioIsARegressionNamingTheRun) {
   EXPECT_EQ(diff({"--tolerance", "0.06"}).exit_code, 1);
 }
 
+TEST_F(Diff, LongerPlanIsARegressionOnlyWithALengthTolerance) {
+  const std::string csv = slurp(new_dir / "summary.csv");
+  ASSERT_EQ(csv.rfind("environment,theta_max_deg,radius,status,coverage_ratio,ccr_area,free_area,envelope_ratio,nodes,"
+                      "edges,steps,plan_length,", 0), 0u);  // column 11
+  const double length = std::stod(field(new_dir, "square,1,", 11));
+  ASSERT_GT(length, 0.0);
+  set_field(new_dir, "square,1,", 11, std::to_string(1.25 * length));   // 25 % longer
+  set_field(new_dir, "square,3,", 11, std::to_string(0.5 * length));    // shorter: never a regression
+  // Without a length tolerance a longer plan is a change.
+  const Outcome plain = diff();
+  EXPECT_EQ(plain.exit_code, 0) << plain.out << plain.err;
+  EXPECT_NE(plain.out.find("changed: square, \u03B8max 1\u00B0"), std::string::npos) << plain.out;
+  // Beyond it, a regression naming the run and how much longer its plan is.
+  const Outcome strict = diff({"--length-tolerance", "0.1", "--markdown", (scratch / "d.md").string(), "--html",
+                               (scratch / "d.html").string()});
+  EXPECT_EQ(strict.exit_code, 1) << strict.out << strict.err;
+  EXPECT_NE(strict.out.find("longer plan: square, \u03B8max 1\u00B0"), std::string::npos) << strict.out;
+  EXPECT_NE(strict.out.find("REGRESSION: 1 of 8 runs have plans more than 10 % longer: square, \u03B8max 1\u00B0 (+25.0 %)"),
+            std::string::npos) << strict.out;
+  EXPECT_EQ(strict.out.find("lost more than"), std::string::npos) << strict.out;
+  EXPECT_NE(slurp(scratch / "d.md").find("**longer plan**"), std::string::npos);
+  const std::string html = slurp(scratch / "d.html");
+  EXPECT_NE(html.find("plans up to 10 % longer"), std::string::npos);
+  EXPECT_EQ(html_count(html, "//table[@id='diff-runs']//tr[@class='regression']"), 1);
+  // Within it, no regression, and the verdict says what was checked.
+  const Outcome wide = diff({"--length-tolerance", "0.3"});
+  EXPECT_EQ(wide.exit_code, 0) << wide.out;
+  EXPECT_NE(wide.out.find("ok: no run lost more than 0.0050 of coverage ratio and no plan grew by more than 30 %"),
+            std::string::npos) << wide.out;
+  // Both kinds at once are named apart.
+  const double ratio = std::stod(field(new_dir, "l_shape,4,", 4));
+  set_field(new_dir, "l_shape,4,", 4, std::to_string(ratio - 0.05));
+  const Outcome both = diff({"--length-tolerance", "0.2"});
+  EXPECT_EQ(both.exit_code, 1) << both.out;
+  EXPECT_NE(both.out.find("REGRESSION: 1 of 8 runs lost more than 0.0050 of coverage ratio: l_shape, \u03B8max 4\u00B0; and "
+                          "1 of 8 runs have plans more than 20 % longer: square, \u03B8max 1\u00B0 (+25.0 %)"),
+            std::string::npos) << both.out;
+}
+
 TEST_F(Diff, MissingRunAndChangedMapHashAreReported) {
   std::string csv = slurp(new_dir / "summary.csv");
   std::size_t begin = 0, end = 0;
@@ -159,6 +198,8 @@ TEST_F(Diff, BadInputExitsTwoWithOneLine) {
   };
   expect_bad({"diff", (scratch / "nowhere").string(), new_dir.string()}, "nowhere: no such file or directory");
   expect_bad({"diff", old_dir.string(), new_dir.string(), "--tolerance", "-1"}, "--tolerance");
+  expect_bad({"diff", old_dir.string(), new_dir.string(), "--length-tolerance", "-0.1"}, "--length-tolerance");
+  expect_bad({"diff", old_dir.string(), new_dir.string(), "--length-tolerance", "inf"}, "--length-tolerance");
   expect_bad({"diff", old_dir.string()}, "new is required");
   fs::create_directories(scratch / "empty");
   expect_bad({"diff", old_dir.string(), (scratch / "empty").string()}, "not a batch result directory");

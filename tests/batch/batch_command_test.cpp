@@ -338,7 +338,9 @@ TEST_F(BatchCommand, ResumeSkipsUpToDateRunsAndRerunsChangedOnes) {
   // The square map is a copy in the temporary folder (so it can change), referenced relative
   // to the config; l_shape by absolute path.
   fs::copy_file(kSquare, dir_ / "square.yaml");
-  const std::string config_base = config_text("resume", {{"square", "square.yaml"}, {"l_shape", kLShape}}, "[3.0, 4.0]");
+  // The paper's planner: quick, and what is tested is which jobs run again.
+  const std::string config_base =
+      config_text("resume", {{"square", "square.yaml"}, {"l_shape", kLShape}}, "[3.0, 4.0]") + kPapersPlanner;
   const fs::path config = dir_.write("sweep.yaml", config_base);
   const std::string out = (dir_ / "out").string();
   const std::vector<std::string> args = {"batch", config.string(), "--out", out, "--jobs", "2", "--resume"};
@@ -395,7 +397,7 @@ TEST_F(BatchCommand, ResumeSkipsUpToDateRunsAndRerunsChangedOnes) {
   // A parameter of l_shape changes (radius override): only l_shape runs again.
   dir_.write("sweep.yaml", "name: resume\ntheta_max_deg: [3.0, 4.0]\nenvironments:\n"
                            "  - { name: square, map: square.yaml }\n"
-                           "  - { name: l_shape, map: \"" + kLShape + "\", radius: 0.25 }\n");
+                           "  - { name: l_shape, map: \"" + kLShape + "\", radius: 0.25 }\n" + kPapersPlanner);
   r = surecover(args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expect_counts(r, 4, 2, 2, 0);
@@ -448,7 +450,9 @@ TEST_F(BatchCommand, ResumeRerunsFailedJobs) {
 // Shards and merge.
 
 TEST_F(BatchCommand, ThreeShardsMergeIntoTheUnshardedRun) {
-  const fs::path config = dir_.write("sweep.yaml", config_text("shards", {{"square", kSquare}, {"l_shape", kLShape}}, "[2.5, 3.0, 4.0]"));
+  // The paper's planner: quick (the default planner's shards are CiExamples' Slurm test).
+  const fs::path config = dir_.write(
+      "sweep.yaml", config_text("shards", {{"square", kSquare}, {"l_shape", kLShape}}, "[2.5, 3.0, 4.0]") + kPapersPlanner);
   Outcome r = surecover({"batch", config.string(), "--out", (dir_ / "whole").string(), "--jobs", "2"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::vector<std::string> merge = {"merge"};

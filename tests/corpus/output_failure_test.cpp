@@ -99,10 +99,11 @@ TEST(OutputFailure, FullDiskLeavesNoNewOutputDirectory) {
   EXPECT_FALSE(fs::exists(scratch / "new")) << "left " << out;
 }
 
+// The paper's planner: quick, and what is tested is how results are written.
 fs::path write_config(const TempDir& dir) {
-  return dir.write("sweep.yaml", "name: sweep\ntheta_max_deg: [1.0, 2.0]\nenvironments:\n  - { name: square, map: " +
-                                     testing::repo_path("maps/small/square.yaml") + " }\n  - { name: l_shape, map: " +
-                                     testing::repo_path("maps/small/l_shape.yaml") + " }\n");
+  return dir.write("sweep.yaml", "name: sweep\ngraph: paper\nroute: paper\ntheta_max_deg: [1.0, 2.0]\nenvironments:\n"
+                                 "  - { name: square, map: " + testing::repo_path("maps/small/square.yaml") +
+                                     " }\n  - { name: l_shape, map: " + testing::repo_path("maps/small/l_shape.yaml") + " }\n");
 }
 
 // A batch rerun (not --resume: every job runs again) on a full disk stops at the first run it

@@ -34,10 +34,12 @@ const std::string kSquare = repo_path("maps/small/square.yaml");
 const std::string kLShape = repo_path("maps/small/l_shape.yaml");
 
 // A config file in `dir` with one environment per (name, map) and the given thetas.
+const std::string kPapersPlanner = "graph: paper\nroute: paper\n";
+
 fs::path write_config(const TempDir& dir, const std::string& file, const std::string& name,
                       const std::vector<std::pair<std::string, std::string>>& environments,
-                      const std::string& thetas = "[2.0, 4.0]") {
-  std::string text = "name: " + name + "\ntheta_max_deg: " + thetas + "\nenvironments:\n";
+                      const std::string& thetas = "[2.0, 4.0]", const std::string& extra = "") {
+  std::string text = "name: " + name + "\ntheta_max_deg: " + thetas + "\n" + extra + "environments:\n";
   for (const auto& [env, map] : environments) text += "  - { name: " + env + ", map: \"" + map + "\" }\n";
   return dir.write(file, text);
 }
@@ -288,7 +290,9 @@ TEST_F(BatchRunner, UnwritableResultDirectoryIsAnInputError) {
 }
 
 TEST_F(BatchRunner, ShardsMergeIntoTheUnshardedResult) {
-  const fs::path config = write_config(dir_, "sweep.yaml", "shards", {{"square", kSquare}, {"l_shape", kLShape}}, "[3.0, 4.0]");
+  // The paper's planner: quick, and what is tested is which jobs a shard runs and the merge.
+  const fs::path config =
+      write_config(dir_, "sweep.yaml", "shards", {{"square", kSquare}, {"l_shape", kLShape}}, "[3.0, 4.0]", kPapersPlanner);
   const BatchConfig c = read_batch_config(config);
   run_batch(c, options(dir_ / "whole", 2));
   std::vector<fs::path> shards;
@@ -314,7 +318,8 @@ TEST_F(BatchRunner, ShardsMergeIntoTheUnshardedResult) {
 }
 
 TEST_F(BatchRunner, MergeCountsMissingJobsAndTakesOnlyEachShardsOwn) {
-  const fs::path config = write_config(dir_, "sweep.yaml", "partial", {{"square", kSquare}, {"l_shape", kLShape}}, "[3.5, 4.0]");
+  const fs::path config =
+      write_config(dir_, "sweep.yaml", "partial", {{"square", kSquare}, {"l_shape", kLShape}}, "[3.5, 4.0]", kPapersPlanner);
   const BatchConfig c = read_batch_config(config);
   std::vector<fs::path> shards;
   for (int k = 1; k <= 3; ++k) {

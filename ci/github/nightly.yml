@@ -1,11 +1,12 @@
-# Purpose: GitHub Actions workflow that runs the paper batch every night (and on demand),
-# twice: with the default planner (configs/paper.yaml) and with the paper's own graph and
-# router (configs/paper-reference.yaml, the fidelity runs). It keeps the result directories
-# and index.html as artifacts, compares each with its committed baseline
-# (reports/baselines/summary.csv, reports/baselines/paper-reference.csv) and publishes the
-# comparisons as the job summary. The job fails when a default run lost more coverage than
-# the tolerance or its plan grew by more than 10 %, or when a fidelity run lost any coverage
-# (beyond 1e-6: the paper's plans must not drift). Copy to .github/workflows/ to use it.
+# Purpose: GitHub Actions workflow that runs, every night (and on demand), the paper batch
+# twice, with the default planner (configs/paper.yaml) and with the paper's own graph and
+# router (configs/paper-reference.yaml, the fidelity runs), and the real maps' batch
+# (configs/real-maps.yaml). It keeps the result directories and index.html as artifacts,
+# compares each with its committed baseline (reports/baselines/summary.csv,
+# paper-reference.csv, real-maps.csv) and publishes the comparisons as the job summary. The
+# job fails when a default run lost more coverage than the tolerance or its plan grew by
+# more than 10 %, or when a fidelity run lost any coverage (beyond 1e-6: the paper's plans
+# must not drift). Copy to .github/workflows/ to use it.
 name: nightly
 on:
   schedule:
@@ -25,6 +26,9 @@ jobs:
       - name: paper batch, the paper's graph and router
         if: always()
         run: build/surecover batch configs/paper-reference.yaml --out out/paper-reference
+      - name: real maps batch
+        if: always()
+        run: build/surecover batch configs/real-maps.yaml --out out/real-maps
       - uses: actions/upload-artifact@v4
         if: always()
         with:
@@ -40,6 +44,11 @@ jobs:
         with:
           name: paper-reference-results
           path: out/paper-reference
+      - uses: actions/upload-artifact@v4
+        if: always()
+        with:
+          name: real-maps-results
+          path: out/real-maps
       - name: compare with the baseline
         run: build/surecover diff reports/baselines/summary.csv out/paper --markdown out/diff.md --html out/diff.html --length-tolerance 0.1; status=$?; cat out/diff.md >> "$GITHUB_STEP_SUMMARY"; exit $status
         shell: bash {0}
@@ -57,3 +66,12 @@ jobs:
         with:
           name: paper-reference-diff
           path: out/diff-reference.html
+      - name: compare the real maps with their baseline
+        if: always()
+        run: build/surecover diff reports/baselines/real-maps.csv out/real-maps --markdown out/diff-real-maps.md --html out/diff-real-maps.html --length-tolerance 0.1; status=$?; cat out/diff-real-maps.md >> "$GITHUB_STEP_SUMMARY"; exit $status
+        shell: bash {0}
+      - uses: actions/upload-artifact@v4
+        if: always()
+        with:
+          name: real-maps-diff
+          path: out/diff-real-maps.html

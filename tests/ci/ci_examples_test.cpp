@@ -92,23 +92,32 @@ TEST(CiExamples, NightlyWorkflowRunsThePaperBatchAndDiffsAgainstTheBaseline) {
   EXPECT_NE(commands.find("build/surecover diff reports/baselines/paper-reference.csv out/paper-reference --tolerance 1e-6"),
             std::string::npos);
   EXPECT_NE(std::find(artifacts.begin(), artifacts.end(), "out/paper-reference"), artifacts.end());
+  // The real maps, against theirs.
+  EXPECT_NE(commands.find("build/surecover batch configs/real-maps.yaml --out out/real-maps"), std::string::npos);
+  EXPECT_NE(commands.find("build/surecover diff reports/baselines/real-maps.csv out/real-maps --markdown out/diff-real-maps.md "
+                          "--html out/diff-real-maps.html --length-tolerance 0.1;"),
+            std::string::npos);
+  EXPECT_NE(std::find(artifacts.begin(), artifacts.end(), "out/real-maps"), artifacts.end());
   EXPECT_TRUE(fs::exists(testing::repo_path("ci/setup")));
   EXPECT_TRUE(fs::exists(testing::repo_path("configs/paper.yaml")));
   EXPECT_TRUE(fs::exists(testing::repo_path("configs/paper-reference.yaml")));
+  EXPECT_TRUE(fs::exists(testing::repo_path("configs/real-maps.yaml")));
   // Each committed baseline reads, compares equal to itself, and was made by the planner its
   // config names (the graph and route columns of every run).
   const struct {
     const char* file;
     const char* planner;  // ",<graph>,<route>," of each row
-  } baselines[] = {{"reports/baselines/summary.csv", ",adaptive,tour,"},
-                   {"reports/baselines/paper-reference.csv", ",paper,paper,"}};
+    std::size_t runs;
+  } baselines[] = {{"reports/baselines/summary.csv", ",adaptive,tour,", 36},
+                   {"reports/baselines/paper-reference.csv", ",paper,paper,", 36},
+                   {"reports/baselines/real-maps.csv", ",adaptive,tour,", 24}};
   for (const auto& b : baselines) {
     SCOPED_TRACE(b.file);
     const std::string baseline = testing::repo_path(b.file);
     const fs::path md = fs::temp_directory_path() / ("surecover-nightly-" + std::to_string(::getpid()) + ".md");
     EXPECT_EQ(run(std::string(SURECOVER_BINARY) + " diff '" + baseline + "' '" + baseline + "' --quiet --markdown '" +
                   md.string() + "'"), 0);
-    EXPECT_NE(io::read_file(md).find("**OK: no changes (36 runs matched)**"), std::string::npos);
+    EXPECT_NE(io::read_file(md).find("**OK: no changes (" + std::to_string(b.runs) + " runs matched)**"), std::string::npos);
     fs::remove(md);
     const std::string rows = io::read_file(baseline);
     std::size_t lines = 0, by_planner = 0;
@@ -118,8 +127,8 @@ TEST(CiExamples, NightlyWorkflowRunsThePaperBatchAndDiffsAgainstTheBaseline) {
       ++lines;
       by_planner += line.find(b.planner) != std::string::npos;
     }
-    EXPECT_EQ(lines, 36u);
-    EXPECT_EQ(by_planner, 36u);
+    EXPECT_EQ(lines, b.runs);
+    EXPECT_EQ(by_planner, b.runs);
   }
 }
 

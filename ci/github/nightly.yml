@@ -50,6 +50,7 @@ jobs:
           name: real-maps-results
           path: out/real-maps
       - name: compare with the baseline
+        if: always()
         run: build/surecover diff reports/baselines/summary.csv out/paper --markdown out/diff.md --html out/diff.html --length-tolerance 0.1; status=$?; cat out/diff.md >> "$GITHUB_STEP_SUMMARY"; exit $status
         shell: bash {0}
       - uses: actions/upload-artifact@v4

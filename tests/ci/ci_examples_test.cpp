@@ -2,11 +2,13 @@
 // every task and merged, equals one unsharded run; the GitHub Actions workflows (matrix,
 // nightly) are valid YAML whose commands exist.
 #include "io/atomic_file.h"
+#include "reports/csv_table.h"
 #include "support/claimed_plan.h"
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
@@ -106,11 +108,12 @@ TEST(CiExamples, NightlyWorkflowRunsThePaperBatchAndDiffsAgainstTheBaseline) {
   // config names (the graph and route columns of every run).
   const struct {
     const char* file;
-    const char* planner;  // ",<graph>,<route>," of each row
+    const char* graph;  // the graph and route columns of each row
+    const char* route;
     std::size_t runs;
-  } baselines[] = {{"reports/baselines/summary.csv", ",adaptive,tour,", 36},
-                   {"reports/baselines/paper-reference.csv", ",paper,paper,", 36},
-                   {"reports/baselines/real-maps.csv", ",adaptive,tour,", 24}};
+  } baselines[] = {{"reports/baselines/summary.csv", "adaptive", "tour", 36},
+                   {"reports/baselines/paper-reference.csv", "paper", "paper", 36},
+                   {"reports/baselines/real-maps.csv", "adaptive", "tour", 24}};
   for (const auto& b : baselines) {
     SCOPED_TRACE(b.file);
     const std::string baseline = testing::repo_path(b.file);
@@ -119,16 +122,21 @@ TEST(CiExamples, NightlyWorkflowRunsThePaperBatchAndDiffsAgainstTheBaseline) {
                   md.string() + "'"), 0);
     EXPECT_NE(io::read_file(md).find("**OK: no changes (" + std::to_string(b.runs) + " runs matched)**"), std::string::npos);
     fs::remove(md);
-    const std::string rows = io::read_file(baseline);
-    std::size_t lines = 0, by_planner = 0;
-    for (std::size_t at = rows.find('\n'); at != std::string::npos && at + 1 < rows.size(); at = rows.find('\n', at + 1)) {
-      const std::size_t end = rows.find('\n', at + 1);
-      const std::string line = rows.substr(at + 1, end == std::string::npos ? std::string::npos : end - at - 1);
-      ++lines;
-      by_planner += line.find(b.planner) != std::string::npos;
+    const std::vector<reports::CsvRow> rows = reports::parse_csv(io::read_file(baseline), baseline);
+    ASSERT_EQ(rows.size(), b.runs + 1);  // the header and one row per run
+    const auto column = [&](const std::string& name) {
+      const auto& header = rows.front().fields;
+      return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+    };
+    const std::size_t graph = column("graph"), route = column("route");
+    ASSERT_LT(graph, rows.front().fields.size());
+    ASSERT_LT(route, rows.front().fields.size());
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      SCOPED_TRACE("line " + std::to_string(rows[i].line));
+      ASSERT_EQ(rows[i].fields.size(), rows.front().fields.size());
+      EXPECT_EQ(rows[i].fields[graph], b.graph);
+      EXPECT_EQ(rows[i].fields[route], b.route);
     }
-    EXPECT_EQ(lines, b.runs);
-    EXPECT_EQ(by_planner, b.runs);
   }
 }
 

@@ -21,3 +21,7 @@ add_test(NAME debian_packages
           -P ${CMAKE_CURRENT_SOURCE_DIR}/debian_package_test.cmake)
 set_tests_properties(install_tree_and_consumer_project debian_packages PROPERTIES
   RESOURCE_LOCK surecover_build_tree TIMEOUT 300 LABELS install)
+# Seconds they take, about: CTest starts costly tests first (on a fresh build tree it has
+# no timings of its own and would start these last).
+set_tests_properties(install_tree_and_consumer_project PROPERTIES COST 15)
+set_tests_properties(debian_packages PROPERTIES COST 10)

@@ -726,20 +726,26 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
     std::stable_sort(candidates.begin(), candidates.end(),
                      [&](std::size_t a, std::size_t b) { return measures.length[a] > measures.length[b]; });
     std::vector<std::size_t> pool;
-    scan_ahead(
-        candidates.size(), [&](std::size_t i) { return !scan.adds_coverage(in.regions(candidates[i])); },
-        [&](std::size_t i) {
-          const StepRegion r = in.regions(candidates[i]);
-          if (!scan.adds_coverage(r)) return;
-          // Its sample rows on the greedy's grid, kept: the greedy counts them many times
-          // (and marks the scan's grid with them when it has the same samples).
-          CoverageGrid::SampleRows sample_rows = tracker.rows_of(r);
-          if (shared_samples) scan.add(sample_rows);
-          else scan.add(r);
-          pool.push_back(candidates[i]);
-          rows.push_back(std::move(sample_rows));
-        },
-        in.threads);
+    const auto visit = [&](std::size_t i) {
+      const StepRegion r = in.regions(candidates[i]);
+      if (!scan.adds_coverage(r)) return;
+      // Its sample rows on the greedy's grid, kept: the greedy counts them many times
+      // (and marks the scan's grid with them when it has the same samples).
+      CoverageGrid::SampleRows sample_rows = tracker.rows_of(r);
+      if (shared_samples) scan.add(sample_rows);
+      else scan.add(r);
+      pool.push_back(candidates[i]);
+      rows.push_back(std::move(sample_rows));
+    };
+    // visit asks again at each candidate's turn, so the pool is the one-at-a-time loop's
+    // either way; on one thread that loop itself, without asking twice.
+    if (in.threads <= 1) {
+      for (std::size_t i = 0; i < candidates.size(); ++i) visit(i);
+    } else {
+      scan_ahead(
+          candidates.size(), [&](std::size_t i) { return !scan.adds_coverage(in.regions(candidates[i])); }, visit,
+          in.threads);
+    }
     candidates = std::move(pool);
   }
   // 2. Lazy greedy over the pool: most new samples per metre (the edge's length plus the setup) first.

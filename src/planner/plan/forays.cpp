@@ -36,7 +36,13 @@ ForayPlan plan_forays(const SegmentGraph& graph, const Reachability& reach,
     }
     ++plan.forays;
   };
-  scan_ahead(edges.size(), skip, visit, threads);
+  // visit asks again at each edge's turn; on one thread the loop itself, each edge asked once.
+  if (threads <= 1) {
+    for (std::size_t e = 0; e < edges.size(); ++e)
+      if (reachable(e)) visit(e);
+  } else {
+    scan_ahead(edges.size(), skip, visit, threads);
+  }
   return plan;
 }
 

@@ -102,6 +102,7 @@ const Font& Font::standard() {
 double Font::text_width(std::string_view utf8, double size) const {
   const double scale = size / face_->units_per_EM;
   double width = 0.0;
+  const std::lock_guard<std::mutex> lock(glyphs_);
   for (const char32_t c : decode_utf8(utf8))
     if (load_unscaled(face_, FT_Get_Char_Index(face_, c))) width += face_->glyph->metrics.horiAdvance * scale;
   return width;
@@ -122,6 +123,7 @@ std::vector<Path> Font::outline(std::string_view utf8, double size, double toler
   funcs.line_to = &OutlineSink::line_to;
   funcs.conic_to = &OutlineSink::conic_to;
   funcs.cubic_to = &OutlineSink::cubic_to;
+  const std::lock_guard<std::mutex> lock(glyphs_);
   for (const char32_t c : decode_utf8(utf8)) {
     if (!load_unscaled(face_, FT_Get_Char_Index(face_, c))) continue;
     if (face_->glyph->format == FT_GLYPH_FORMAT_OUTLINE)

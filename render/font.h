@@ -7,6 +7,7 @@
 #include "render/canvas.h"
 
 #include <filesystem>
+#include <mutex>
 #include <string_view>
 #include <vector>
 
@@ -24,8 +25,9 @@ class Font {
   Font& operator=(const Font&) = delete;
 
   // The font every figure uses: the file chosen at configure time (SURECOVER_FONT_FILE,
-  // DejaVuSans.ttf), loaded on first use and kept for the life of the process. Like
-  // FreeType itself it is not thread-safe: render figures from one thread at a time.
+  // DejaVuSans.ttf), loaded on first use and kept for the life of the process. Safe to use
+  // from several threads: the calls that load glyphs take turns on the metrics face (a
+  // FreeType face is not thread-safe), and Cairo locks the renderer face itself.
   static const Font& standard();
 
   const std::filesystem::path& file() const { return file_; }
@@ -52,6 +54,7 @@ class Font {
   FT_LibraryRec_* library_ = nullptr;
   FT_FaceRec_* face_ = nullptr;           // metrics and outlines
   FT_FaceRec_* renderer_face_ = nullptr;  // given to Cairo
+  mutable std::mutex glyphs_;              // held while face_ loads a glyph
 };
 
 // Code points of UTF-8 text; malformed sequences become U+FFFD.

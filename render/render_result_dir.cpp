@@ -6,7 +6,13 @@
 #include "render/palette.h"
 #include "render/result_set.h"
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <exception>
+#include <functional>
+#include <memory>
+#include <thread>
 
 namespace surecover::render {
 namespace {
@@ -30,23 +36,58 @@ RenderReport render_result_dir(const std::filesystem::path& dir, const RenderOpt
   std::filesystem::create_directories(out, ec);
   if (ec) throw io::InputError(out.string() + ": cannot create the figure folder: " + ec.message());
   const ThetaPalette palette(results.thetas());
-  const auto write_all = [&](const Figure& figure, const std::string& stem) {
-    for (const Format f : options.formats) {
-      const std::filesystem::path file = out / (stem + "." + extension(f));
-      write_figure(figure, f, options.backend, options.size.dpi, file);
-      report.files.push_back(file);
-    }
-  };
+  // The figures as jobs, in the order of report.files: each makes one figure (its layout).
+  std::vector<std::function<std::unique_ptr<Figure>()>> jobs;
+  std::vector<std::string> stems;
   for (const EnvironmentResult& env : results.environments) {
     if (env.runs.empty()) continue;
-    if (options.heat_maps && !results.single_plan)
-      write_all(HeatMapFigure::stacked(env, palette, options.map, options.size), "heatmap_" + env.name);
+    if (options.heat_maps && !results.single_plan) {
+      jobs.push_back([&] { return std::make_unique<HeatMapFigure>(HeatMapFigure::stacked(env, palette, options.map, options.size)); });
+      stems.push_back("heatmap_" + env.name);
+    }
     if (options.run_figures || results.single_plan)
-      for (std::size_t i = 0; i < env.runs.size(); ++i)
-        write_all(HeatMapFigure::single(env, i, palette, options.map, options.size),
-                  "run_" + env.name + "_" + env.runs[i].folder);
+      for (std::size_t i = 0; i < env.runs.size(); ++i) {
+        jobs.push_back(
+            [&, i] { return std::make_unique<HeatMapFigure>(HeatMapFigure::single(env, i, palette, options.map, options.size)); });
+        stems.push_back("run_" + env.name + "_" + env.runs[i].folder);
+      }
   }
-  if (options.chart && !results.single_plan) write_all(CoverageChartFigure(results, options.size), "coverage_ratio");
+  if (options.chart && !results.single_plan) {
+    jobs.push_back([&] { return std::make_unique<CoverageChartFigure>(results, options.size); });
+    stems.push_back("coverage_ratio");
+  }
+  // Two passes: the figures and their PNGs on `threads` threads, then their SVGs and PDFs
+  // one after another in the order of the jobs. Cairo numbers every surface it makes, and
+  // an SVG names its own by that number: made in a fixed order, after a fixed count of
+  // surfaces, the SVGs are the same bytes whatever the thread count.
+  std::vector<std::unique_ptr<Figure>> figures(jobs.size());
+  std::vector<std::exception_ptr> errors(jobs.size());
+  const auto file_of = [&](std::size_t j, Format f) { return out / (stems[j] + "." + extension(f)); };
+  std::atomic<std::size_t> next{0};
+  const auto rasters = [&] {
+    for (std::size_t j = next++; j < jobs.size(); j = next++) {
+      try {
+        figures[j] = jobs[j]();
+        for (const Format f : options.formats)
+          if (f == Format::kPng) write_figure(*figures[j], f, options.backend, options.size.dpi, file_of(j, f));
+      } catch (...) {
+        errors[j] = std::current_exception();
+      }
+    }
+  };
+  const bool one_context = options.backend == Backend::kOsmesa;  // its contexts were never tried on several threads
+  const int threads = one_context ? 1 : std::clamp(options.threads, 1, static_cast<int>(std::max<std::size_t>(1, jobs.size())));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(rasters);
+  rasters();
+  for (std::thread& t : pool) t.join();
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    if (errors[j]) std::rethrow_exception(errors[j]);  // the first in order, as one at a time would
+    for (const Format f : options.formats)
+      if (f != Format::kPng) write_figure(*figures[j], f, options.backend, options.size.dpi, file_of(j, f));
+    for (const Format f : options.formats) report.files.push_back(file_of(j, f));
+    figures[j].reset();
+  }
   report.render_s = seconds_since(start);
   return report;
 }

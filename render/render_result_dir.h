@@ -20,6 +20,9 @@ struct RenderOptions {
   bool run_figures = true;            // DIR/figures/run_<env>_theta_<v>.<ext>
   bool chart = true;                  // DIR/figures/coverage_ratio.<ext>
   HeatMapOptions map;                 // markers and overlays of the map figures
+  // Figures drawn at once (each file is the same whatever the count). With PNGs from OSMesa
+  // one at a time: its contexts were never tried on several threads at once.
+  int threads = 1;
 };
 
 struct RenderReport {

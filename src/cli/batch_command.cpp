@@ -37,10 +37,11 @@ void report(const char* what, const batch::BatchOutcome& o, const std::string& o
 
 // The figures of a finished (or merged) result directory. false, with one error line on
 // stderr, when they cannot be drawn; the results stay as they are.
-bool figures(const char* what, const std::filesystem::path& dir, const batch::FigureSettings& settings, bool quiet) {
+bool figures(const char* what, const std::filesystem::path& dir, const batch::FigureSettings& settings, bool quiet,
+             int threads) {
   if (!settings.enabled) return true;
   try {
-    const render::RenderReport r = draw_batch_figures(dir, settings);
+    const render::RenderReport r = draw_batch_figures(dir, settings, threads);
     if (!quiet)
       std::cout << what << ": " << r.files.size() << " figures in " << r.read_s + r.render_s << " s -> "
                 << (dir / "figures").string() << "\n";
@@ -104,7 +105,7 @@ int run_batch_command(const BatchArgs& args) {
       std::cout << "surecover batch: " << outcome.violated << " runs violate their claims (see summary.csv)\n";
     // A shard holds part of the jobs: its figures would mislead; `merge` draws them.
     const bool drawn = options.shard || args.no_figures ||
-                       figures("surecover batch", options.out, config.figures, args.quiet);
+                       figures("surecover batch", options.out, config.figures, args.quiet, options.jobs);
     // The clips of output.animations (before the report, which links them): none for a
     // shard either.
     const bool animated = options.shard || args.no_animations ||
@@ -158,8 +159,8 @@ void add_merge_command(CLI::App& app, int& exit_code) {
       if (o.missing > 0)
         std::cerr << "surecover merge: warning: " << o.missing << " of " << o.jobs
                   << " jobs are in none of the shards (a shard not given, not run or not finished)\n";
-      const bool drawn = *no_figures || figures("surecover merge", *out, batch::figure_settings_of(*out), false);
       const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      const bool drawn = *no_figures || figures("surecover merge", *out, batch::figure_settings_of(*out), false, threads);
       const bool animated =
           *no_animations || animations("surecover merge", *out, batch::animation_settings_of(*out), false, threads);
       const bool reported =

@@ -6,10 +6,12 @@
 #include "io/input_error.h"
 #include "render/render_result_dir.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <thread>
 
 namespace surecover::cli {
 namespace {
@@ -28,6 +30,7 @@ struct RenderArgs {
   std::optional<double> overlay_theta;
   bool no_start = false;
   bool no_runs = false;
+  int threads = 0;  // 0: one per core
   bool quiet = false;
 };
 
@@ -66,6 +69,8 @@ render::RenderOptions to_options(const RenderArgs& args) {
   options.map.envelope = args.envelope;
   options.map.path = args.path;
   options.map.overlay_theta = args.overlay_theta;
+  if (args.threads < 0) throw io::InputError("--threads: must be 0 (one per core) or more, got " + std::to_string(args.threads));
+  options.threads = args.threads > 0 ? args.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return options;
 }
 
@@ -108,6 +113,9 @@ void add_render_command(CLI::App& app, int& exit_code) {
                   "environment lacks it: its smallest)");
   cmd->add_flag("--no-start", args->no_start, "Leave out the start marker");
   cmd->add_flag("--no-runs", args->no_runs, "Only the heat maps and the chart, no per-run figures");
+  cmd->add_option("--threads", args->threads,
+                  "Figures drawn at once (default 0: one per core; PNGs from OSMesa one at a time); the files do not "
+                  "depend on it");
   cmd->add_flag("--quiet", args->quiet, "Print nothing on success");
   cmd->callback([args, &exit_code] { exit_code = run_render(*args); });
 }

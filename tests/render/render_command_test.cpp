@@ -1,11 +1,12 @@
 // Purpose: `surecover render` end to end, run as a subprocess with no DISPLAY: every figure
-// of a smoke batch in each format and backend, a plan folder, physical sizes, and bad input
-// exiting 2 with one line on stderr.
+// of a smoke batch in each format and backend, a plan folder, physical sizes, the same files
+// on 1, 2 and 3 threads, and bad input exiting 2 with one line on stderr.
 #include "render/render_test_support.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 namespace surecover {
@@ -91,6 +92,33 @@ TEST(RenderCommand, SizesByDpiAndPhysicalWidth) {
       << testing::slurp(scratch / "info.txt");
 }
 
+TEST(RenderCommand, TheFilesDoNotDependOnTheThreadCount) {
+  // PNGs are drawn on the threads; SVGs and PDFs after them in a fixed order, as Cairo
+  // names an SVG's surface by a count over the whole process (drawn alongside, they differed).
+  TempDir scratch;
+  std::map<int, std::map<std::string, std::string>> files;  // per thread count: name -> bytes
+  for (const int threads : {1, 2, 3}) {
+    const fs::path dir = scratch / ("results_" + std::to_string(threads));
+    fs::copy(testing::smoke_results(), dir, fs::copy_options::recursive);
+    fs::remove_all(dir / "figures");
+    const auto o = run_surecover({"render", dir.string(), "--format", "png,svg,pdf", "--width", "600", "--threads",
+                                  std::to_string(threads), "--quiet"},
+                                 scratch);
+    ASSERT_EQ(o.exit_code, 0) << o.err;
+    for (const auto& entry : fs::directory_iterator(dir / "figures")) {
+      std::string bytes = testing::slurp(entry.path());
+      // A PDF names the second it was made; the rest must be the same.
+      if (const auto at = bytes.find("/CreationDate ("); at != std::string::npos) bytes.erase(at, bytes.find(')', at) - at);
+      files[threads][entry.path().filename().string()] = bytes;
+    }
+  }
+  EXPECT_EQ(files[1].size(), 39u);
+  for (const int threads : {2, 3}) {
+    ASSERT_EQ(files[threads].size(), files[1].size()) << threads;
+    for (const auto& [name, bytes] : files[1]) EXPECT_TRUE(files[threads][name] == bytes) << name << " with " << threads << " threads";
+  }
+}
+
 TEST(RenderCommand, BadInputExits2WithOneLine) {
   TempDir scratch;
   const fs::path dir = copy_smoke(scratch);
@@ -101,6 +129,7 @@ TEST(RenderCommand, BadInputExits2WithOneLine) {
       {{"render", dir.string(), "--backend", "vulkan"}, "--backend: unknown render backend 'vulkan'"},
       {{"render", dir.string(), "--width", "10"}, "--width: must be 200 .. 16384 pixels"},
       {{"render", dir.string(), "--width", "800", "--width-in", "3"}, "give one of them"},
+      {{"render", dir.string(), "--threads", "-1"}, "--threads: must be 0 (one per core) or more"},
   };
   for (const auto& [args, message] : cases) {
     const auto o = run_surecover(args, scratch);

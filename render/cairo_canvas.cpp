@@ -3,12 +3,19 @@
 
 #include "render/marker.h"
 
+#include "io/input_error.h"
+
 #include <cairo-ft.h>
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <cairo.h>
 
+#include <cctype>
+#include <cerrno>
+#include <cstdlib>
+#include <ctime>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 namespace surecover::render {
@@ -26,6 +33,27 @@ void add_path(cairo_t* cr, const Path& points, bool closed) {
   cairo_move_to(cr, points.front().x, points.front().y);
   for (std::size_t i = 1; i < points.size(); ++i) cairo_line_to(cr, points[i].x, points[i].y);
   if (closed) cairo_close_path(cr);
+}
+
+// The creation date a PDF records: SOURCE_DATE_EPOCH (reproducible-builds.org: whole seconds
+// since 1970-01-01 UTC) when it is set, so that the same figure gives the same bytes; else
+// none here, and Cairo takes the clock's. Throws io::InputError for a value that is no such
+// number.
+std::optional<std::string> source_date() {
+  const char* value = std::getenv("SOURCE_DATE_EPOCH");
+  if (value == nullptr || *value == '\0') return std::nullopt;
+  const std::string text(value);
+  char* end = nullptr;
+  errno = 0;
+  const long long seconds = std::strtoll(value, &end, 10);
+  std::tm utc{};
+  const auto t = static_cast<std::time_t>(seconds);
+  if (errno != 0 || *end != '\0' || seconds < 0 || !std::isdigit(static_cast<unsigned char>(text.front())) ||
+      gmtime_r(&t, &utc) == nullptr)
+    throw io::InputError("SOURCE_DATE_EPOCH: expected whole seconds since 1970-01-01 UTC, got '" + text + "'");
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return std::string(date);
 }
 
 }  // namespace
@@ -50,7 +78,17 @@ CairoCanvas::CairoCanvas(CairoTarget target, int width, int height, const Font& 
     throw std::runtime_error("Cairo: cannot create a " + std::to_string(width) + "x" + std::to_string(height) +
                              " surface: " + why);
   }
-  if (target == CairoTarget::kPdf) cairo_pdf_surface_set_metadata(surface_, CAIRO_PDF_METADATA_CREATOR, "surecover render");
+  if (target == CairoTarget::kPdf) {
+    cairo_pdf_surface_set_metadata(surface_, CAIRO_PDF_METADATA_CREATOR, "surecover render");
+    std::optional<std::string> date;
+    try {
+      date = source_date();
+    } catch (...) {
+      cairo_surface_destroy(surface_);
+      throw;
+    }
+    if (date) cairo_pdf_surface_set_metadata(surface_, CAIRO_PDF_METADATA_CREATE_DATE, date->c_str());
+  }
   cr_ = cairo_create(surface_);
   if (target != CairoTarget::kPng) cairo_scale(cr_, points_per_unit, points_per_unit);
   // Unhinted outlines and metrics: text advances equal Font::text_width() at any size.

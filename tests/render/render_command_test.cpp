@@ -1,6 +1,7 @@
 // Purpose: `surecover render` end to end, run as a subprocess with no DISPLAY: every figure
 // of a smoke batch in each format and backend, a plan folder, physical sizes, the same files
-// on 1, 2 and 3 threads, and bad input exiting 2 with one line on stderr.
+// on 1, 2 and 3 threads (PDFs dated by SOURCE_DATE_EPOCH), and bad input exiting 2 with one
+// line on stderr.
 #include "render/render_test_support.h"
 
 #include <gtest/gtest.h>
@@ -8,6 +9,8 @@
 #include <algorithm>
 #include <map>
 #include <set>
+
+#include <stdlib.h>
 
 namespace surecover {
 namespace {
@@ -94,7 +97,9 @@ TEST(RenderCommand, SizesByDpiAndPhysicalWidth) {
 
 TEST(RenderCommand, TheFilesDoNotDependOnTheThreadCount) {
   // PNGs are drawn on the threads; SVGs and PDFs after them in a fixed order, as Cairo
-  // names an SVG's surface by a count over the whole process (drawn alongside, they differed).
+  // names an SVG's surface by a count over the whole process (drawn alongside, they
+  // differed). SOURCE_DATE_EPOCH fixes the PDFs' creation date (else the clock's second).
+  ASSERT_EQ(::setenv("SOURCE_DATE_EPOCH", "1766577600", 1), 0);  // the child processes read it
   TempDir scratch;
   std::map<int, std::map<std::string, std::string>> files;  // per thread count: name -> bytes
   for (const int threads : {1, 2, 3}) {
@@ -105,18 +110,32 @@ TEST(RenderCommand, TheFilesDoNotDependOnTheThreadCount) {
                                   std::to_string(threads), "--quiet"},
                                  scratch);
     ASSERT_EQ(o.exit_code, 0) << o.err;
-    for (const auto& entry : fs::directory_iterator(dir / "figures")) {
-      std::string bytes = testing::slurp(entry.path());
-      // A PDF names the second it was made; the rest must be the same.
-      if (const auto at = bytes.find("/CreationDate ("); at != std::string::npos) bytes.erase(at, bytes.find(')', at) - at);
-      files[threads][entry.path().filename().string()] = bytes;
-    }
+    for (const auto& entry : fs::directory_iterator(dir / "figures"))
+      files[threads][entry.path().filename().string()] = testing::slurp(entry.path());
   }
+  ::unsetenv("SOURCE_DATE_EPOCH");
   EXPECT_EQ(files[1].size(), 39u);
   for (const int threads : {2, 3}) {
     ASSERT_EQ(files[threads].size(), files[1].size()) << threads;
     for (const auto& [name, bytes] : files[1]) EXPECT_TRUE(files[threads][name] == bytes) << name << " with " << threads << " threads";
   }
+  // The date is the one given (Cairo writes it without PDF's optional "D:").
+  EXPECT_NE(files[1]["coverage_ratio.pdf"].find("/CreationDate (20251224120000Z)"), std::string::npos);
+}
+
+TEST(RenderCommand, AMalformedSourceDateEpochIsRefusedForPdfs) {
+  TempDir scratch;
+  const fs::path dir = copy_smoke(scratch);
+  ASSERT_EQ(::setenv("SOURCE_DATE_EPOCH", "yesterday", 1), 0);
+  const auto pdf = run_surecover({"render", dir.string(), "--format", "pdf", "--no-runs"}, scratch);
+  const auto png = run_surecover({"render", dir.string(), "--format", "png", "--no-runs", "--quiet"}, scratch);
+  ::unsetenv("SOURCE_DATE_EPOCH");
+  EXPECT_EQ(pdf.exit_code, 2);
+  EXPECT_NE(pdf.err.find("SOURCE_DATE_EPOCH: expected whole seconds since 1970-01-01 UTC, got 'yesterday'"),
+            std::string::npos)
+      << pdf.err;
+  EXPECT_EQ(std::count(pdf.err.begin(), pdf.err.end(), '\n'), 1) << pdf.err;
+  EXPECT_EQ(png.exit_code, 0) << png.err;  // only a PDF records a date
 }
 
 TEST(RenderCommand, BadInputExits2WithOneLine) {

@@ -29,8 +29,11 @@ template <typename T> void store(T& v, T value) {
 
 // Samples of one row in columns [c0, c1] neither covered nor outside W. Counting is most of
 // the router's time; Debian's baseline x86-64 has no popcnt instruction, so on x86-64 this
-// is also built for CPUs that have it and picked at load time.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__POPCNT__) && !defined(__clang__)
+// is also built for CPUs that have it and picked at load time. Not under ThreadSanitizer:
+// the picking runs while the loader relocates, before TSan's runtime starts, and every
+// binary of the tsan preset crashed there.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__POPCNT__) && !defined(__clang__) && \
+    !defined(__SANITIZE_THREAD__)
 [[gnu::target_clones("popcnt", "default")]]
 #endif
 std::size_t uncovered_in_row(const std::uint64_t* row, const std::uint64_t* out, long c0, long c1) {

@@ -13,6 +13,10 @@ project(surecover VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# Boost 1.74's Boost.Geometry includes headers Boost itself has deprecated
+# (boost/detail/no_exceptions_support.hpp), and each file that includes it printed a note:
+# ours to silence, not to act on.
+add_compile_definitions(BOOST_ALLOW_DEPRECATED_HEADERS)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

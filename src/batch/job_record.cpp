@@ -159,10 +159,16 @@ std::string summary_csv(std::vector<JobRecord> records) {
            num(r.plan_length) + "," + num(r.lawnmower_ratio) + "," + num(r.length_to_90) + "," +
            num(r.length_to_99) + "," + csv_field(r.graph) + "," + csv_field(r.route) + "," + csv_field(r.error);
     if (validated) {
-      out += r.validation ? "," + std::to_string(r.validation->trials_run) + "," +
-                                std::to_string(r.validation->points) + "," +
-                                std::to_string(r.validation->violations)
-                          : ",,,";
+      if (r.validation) {
+        out += ',';
+        out += std::to_string(r.validation->trials_run);
+        out += ',';
+        out += std::to_string(r.validation->points);
+        out += ',';
+        out += std::to_string(r.validation->violations);
+      } else {
+        out += ",,,";
+      }
     }
     out += "\n";
   }

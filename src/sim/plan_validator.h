@@ -18,7 +18,7 @@ namespace surecover::sim {
 struct Segment {
   Point p;
   Point q;
-  std::optional<Point> arc_centre;
+  std::optional<Point> arc_centre = std::nullopt;
 };
 
 struct PlanStep {

@@ -74,11 +74,11 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"maps/small/square_cw.wkt", 4.0},
                       Case{"maps/simple.yaml", 2.0}, Case{"maps/maze.yaml", 1.0},
                       Case{"maps/open.yaml", 4.5}, Case{"maps/cave.yaml", 2.5}),
-    [](const auto& info) {
-      std::string name = info.param.map;
+    [](const auto& test) {
+      std::string name = test.param.map;
       name = name.substr(name.rfind('/') + 1);
       name = name.substr(0, name.find('.'));
-      return name + "_" + std::to_string(static_cast<int>(info.param.theta_deg * 10));
+      return name + "_" + std::to_string(static_cast<int>(test.param.theta_deg * 10));
     });
 
 }  // namespace

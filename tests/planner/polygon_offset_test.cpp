@@ -109,10 +109,18 @@ TEST(PolygonOffset, PointsLieOnTheSideTheirDistanceSays) {
     for (double y = -1.0; y <= 5.0; y += 0.041) {
       const Vec2 v(x, y);
       const double s = signed_distance(room, v);
-      if (s < -d - 1e-9) EXPECT_TRUE(inside(shrunk, v)) << x << "," << y;
-      if (s > -d + chord) EXPECT_FALSE(inside(shrunk, v)) << x << "," << y;
-      if (s < d - chord) EXPECT_TRUE(inside(grown, v)) << x << "," << y;
-      if (s > d + 1e-9) EXPECT_FALSE(inside(grown, v)) << x << "," << y;
+      if (s < -d - 1e-9) {
+        EXPECT_TRUE(inside(shrunk, v)) << x << "," << y;
+      }
+      if (s > -d + chord) {
+        EXPECT_FALSE(inside(shrunk, v)) << x << "," << y;
+      }
+      if (s < d - chord) {
+        EXPECT_TRUE(inside(grown, v)) << x << "," << y;
+      }
+      if (s > d + 1e-9) {
+        EXPECT_FALSE(inside(grown, v)) << x << "," << y;
+      }
       ++checked;
     }
   EXPECT_GT(checked, 20000);

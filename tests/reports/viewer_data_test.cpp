@@ -60,7 +60,9 @@ TEST(ViewerData, StepsDecodeBackToThePlan) {
     EXPECT_GE(shrink, exact - 1e-9) << k;
     EXPECT_LT(shrink, exact + 0.01 + 1e-9) << k;
   }
-  if (j.contains("move_shrink")) EXPECT_EQ(3 * j["move_shrink"].size(), moves.size());
+  if (j.contains("move_shrink")) {
+    EXPECT_EQ(3 * j["move_shrink"].size(), moves.size());
+  }
   // States on a sub-arc name the arc's centre, so that the viewer draws the arc, not its chord.
   std::map<std::size_t, Vec2> centres;
   ASSERT_TRUE(j.contains("segment_arcs")) << "this run has steps from and to sub-arcs";

@@ -16,11 +16,11 @@ ForayPlan plan_forays(const SegmentGraph& graph, const Reachability& reach,
   };
   // An edge is skipped when, at some moment before the loop reaches it, it was unreachable
   // or added no coverage. Covered samples only ever grow (and a concurrent count is at least
-  // the later one: CoverageGrid::mark), so "adds nothing" stays true; "adds" is asked again
+  // the later one: CoverageGrid::mark), so "adds nothing" stays true; visit asks both again
   // at the edge's turn. The plan is the one-edge-at-a-time loop's exactly.
   const auto skip = [&](std::size_t e) { return !reachable(e) || !tracker.adds_coverage(region_of(e)); };
   const auto visit = [&](std::size_t e) {
-    if (crossed[e] || !tracker.adds_coverage(region_of(e))) return;
+    if (crossed[e] || !reachable(e) || !tracker.adds_coverage(region_of(e))) return;
     const Edge& edge = edges[e];
     std::vector<std::size_t> foray = reach.path_from_start(edge.source);
     foray.push_back(e);
@@ -36,13 +36,7 @@ ForayPlan plan_forays(const SegmentGraph& graph, const Reachability& reach,
     }
     ++plan.forays;
   };
-  // visit asks again at each edge's turn; on one thread the loop itself, each edge asked once.
-  if (threads <= 1) {
-    for (std::size_t e = 0; e < edges.size(); ++e)
-      if (reachable(e)) visit(e);
-  } else {
-    scan_ahead(edges.size(), skip, visit, threads);
-  }
+  scan_ahead(edges.size(), skip, visit, threads);
   return plan;
 }
 

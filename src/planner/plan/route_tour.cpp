@@ -737,15 +737,9 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
       pool.push_back(candidates[i]);
       rows.push_back(std::move(sample_rows));
     };
-    // visit asks again at each candidate's turn, so the pool is the one-at-a-time loop's
-    // either way; on one thread that loop itself, without asking twice.
-    if (in.threads <= 1) {
-      for (std::size_t i = 0; i < candidates.size(); ++i) visit(i);
-    } else {
-      scan_ahead(
-          candidates.size(), [&](std::size_t i) { return !scan.adds_coverage(in.regions(candidates[i])); }, visit,
-          in.threads);
-    }
+    scan_ahead(
+        candidates.size(), [&](std::size_t i) { return !scan.adds_coverage(in.regions(candidates[i])); }, visit,
+        in.threads);
     candidates = std::move(pool);
   }
   // 2. Lazy greedy over the pool: most new samples per metre (the edge's length plus the setup) first.

@@ -21,6 +21,11 @@ constexpr std::size_t kLead = 24;
 
 void scan_ahead(std::size_t count, const std::function<bool(std::size_t)>& skip,
                 const std::function<void(std::size_t)>& visit, int threads) {
+  // Alone, asking ahead only asks twice: visit decides at each turn anyway.
+  if (threads <= 1) {
+    for (std::size_t i = 0; i < count; ++i) visit(i);
+    return;
+  }
   const std::size_t blocks = (count + kBlock - 1) / kBlock;
   std::vector<std::uint8_t> skipped(count, 0);
   const auto ready = std::make_unique<std::atomic<bool>[]>(blocks);

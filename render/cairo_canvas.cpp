@@ -48,7 +48,7 @@ std::optional<std::string> source_date() {
   const long long seconds = std::strtoll(value, &end, 10);
   std::tm utc{};
   const auto t = static_cast<std::time_t>(seconds);
-  if (errno != 0 || *end != '\0' || seconds < 0 || !std::isdigit(static_cast<unsigned char>(text.front())) ||
+  if (errno != 0 || *end != '\0' || !std::isdigit(static_cast<unsigned char>(text.front())) ||
       gmtime_r(&t, &utc) == nullptr)
     throw io::InputError("SOURCE_DATE_EPOCH: expected whole seconds since 1970-01-01 UTC, got '" + text + "'");
   char date[32];
@@ -61,6 +61,7 @@ std::optional<std::string> source_date() {
 CairoCanvas::CairoCanvas(CairoTarget target, int width, int height, const Font& font, double points_per_unit)
     : target_(target), font_(font) {
   if (width < 1 || height < 1) throw std::runtime_error("Cairo: empty canvas");
+  const std::optional<std::string> date = target == CairoTarget::kPdf ? source_date() : std::nullopt;
   switch (target) {
     case CairoTarget::kPng:
       surface_ = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
@@ -80,13 +81,6 @@ CairoCanvas::CairoCanvas(CairoTarget target, int width, int height, const Font& 
   }
   if (target == CairoTarget::kPdf) {
     cairo_pdf_surface_set_metadata(surface_, CAIRO_PDF_METADATA_CREATOR, "surecover render");
-    std::optional<std::string> date;
-    try {
-      date = source_date();
-    } catch (...) {
-      cairo_surface_destroy(surface_);
-      throw;
-    }
     if (date) cairo_pdf_surface_set_metadata(surface_, CAIRO_PDF_METADATA_CREATE_DATE, date->c_str());
   }
   cr_ = cairo_create(surface_);

@@ -37,37 +37,38 @@ RenderReport render_result_dir(const std::filesystem::path& dir, const RenderOpt
   if (ec) throw io::InputError(out.string() + ": cannot create the figure folder: " + ec.message());
   const ThetaPalette palette(results.thetas());
   // The figures as jobs, in the order of report.files: each makes one figure (its layout).
-  std::vector<std::function<std::unique_ptr<Figure>()>> jobs;
-  std::vector<std::string> stems;
+  struct Job {
+    std::string stem;  // file name without the extension
+    std::function<std::unique_ptr<Figure>()> make;
+  };
+  std::vector<Job> jobs;
   for (const EnvironmentResult& env : results.environments) {
     if (env.runs.empty()) continue;
-    if (options.heat_maps && !results.single_plan) {
-      jobs.push_back([&] { return std::make_unique<HeatMapFigure>(HeatMapFigure::stacked(env, palette, options.map, options.size)); });
-      stems.push_back("heatmap_" + env.name);
-    }
+    if (options.heat_maps && !results.single_plan)
+      jobs.push_back({"heatmap_" + env.name, [&] {
+                        return std::make_unique<HeatMapFigure>(HeatMapFigure::stacked(env, palette, options.map, options.size));
+                      }});
     if (options.run_figures || results.single_plan)
-      for (std::size_t i = 0; i < env.runs.size(); ++i) {
-        jobs.push_back(
-            [&, i] { return std::make_unique<HeatMapFigure>(HeatMapFigure::single(env, i, palette, options.map, options.size)); });
-        stems.push_back("run_" + env.name + "_" + env.runs[i].folder);
-      }
+      for (std::size_t i = 0; i < env.runs.size(); ++i)
+        jobs.push_back({"run_" + env.name + "_" + env.runs[i].folder, [&, i] {
+                          return std::make_unique<HeatMapFigure>(
+                              HeatMapFigure::single(env, i, palette, options.map, options.size));
+                        }});
   }
-  if (options.chart && !results.single_plan) {
-    jobs.push_back([&] { return std::make_unique<CoverageChartFigure>(results, options.size); });
-    stems.push_back("coverage_ratio");
-  }
+  if (options.chart && !results.single_plan)
+    jobs.push_back({"coverage_ratio", [&] { return std::make_unique<CoverageChartFigure>(results, options.size); }});
   // Two passes: the figures and their PNGs on `threads` threads, then their SVGs and PDFs
   // one after another in the order of the jobs. Cairo numbers every surface it makes, and
   // an SVG names its own by that number: made in a fixed order, after a fixed count of
   // surfaces, the SVGs are the same bytes whatever the thread count.
   std::vector<std::unique_ptr<Figure>> figures(jobs.size());
   std::vector<std::exception_ptr> errors(jobs.size());
-  const auto file_of = [&](std::size_t j, Format f) { return out / (stems[j] + "." + extension(f)); };
+  const auto file_of = [&](std::size_t j, Format f) { return out / (jobs[j].stem + "." + extension(f)); };
   std::atomic<std::size_t> next{0};
   const auto rasters = [&] {
     for (std::size_t j = next++; j < jobs.size(); j = next++) {
       try {
-        figures[j] = jobs[j]();
+        figures[j] = jobs[j].make();
         for (const Format f : options.formats)
           if (f == Format::kPng) write_figure(*figures[j], f, options.backend, options.size.dpi, file_of(j, f));
       } catch (...) {

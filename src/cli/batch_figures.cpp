@@ -1,9 +1,6 @@
 // Purpose: figure settings of a batch -> render options, and drawing them.
 #include "cli/batch_figures.h"
 
-#include <algorithm>
-#include <thread>
-
 namespace surecover::cli {
 
 render::RenderOptions render_options(const batch::FigureSettings& settings) {
@@ -22,7 +19,7 @@ render::RenderOptions render_options(const batch::FigureSettings& settings) {
 render::RenderReport draw_batch_figures(const std::filesystem::path& dir, const batch::FigureSettings& settings,
                                         int threads) {
   render::RenderOptions options = render_options(settings);
-  options.threads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  options.threads = threads;
   return render::render_result_dir(dir, options);
 }
 

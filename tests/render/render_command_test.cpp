@@ -10,7 +10,7 @@
 #include <map>
 #include <set>
 
-#include <stdlib.h>
+#include <stdlib.h>  // setenv
 
 namespace surecover {
 namespace {
@@ -26,6 +26,15 @@ fs::path copy_smoke(const TempDir& scratch) {
   fs::remove_all(dir / "figures");
   return dir;
 }
+
+// SOURCE_DATE_EPOCH for the child processes for as long as it lives.
+class SourceDateEpoch {
+ public:
+  explicit SourceDateEpoch(const char* value) { ::setenv("SOURCE_DATE_EPOCH", value, 1); }
+  ~SourceDateEpoch() { ::unsetenv("SOURCE_DATE_EPOCH"); }
+  SourceDateEpoch(const SourceDateEpoch&) = delete;
+  SourceDateEpoch& operator=(const SourceDateEpoch&) = delete;
+};
 
 std::set<std::string> expected_figures(const std::vector<std::string>& extensions) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> runs = {
@@ -99,7 +108,7 @@ TEST(RenderCommand, TheFilesDoNotDependOnTheThreadCount) {
   // PNGs are drawn on the threads; SVGs and PDFs after them in a fixed order, as Cairo
   // names an SVG's surface by a count over the whole process (drawn alongside, they
   // differed). SOURCE_DATE_EPOCH fixes the PDFs' creation date (else the clock's second).
-  ASSERT_EQ(::setenv("SOURCE_DATE_EPOCH", "1766577600", 1), 0);  // the child processes read it
+  const SourceDateEpoch date("1766577600");  // 2025-12-24 12:00:00 UTC
   TempDir scratch;
   std::map<int, std::map<std::string, std::string>> files;  // per thread count: name -> bytes
   for (const int threads : {1, 2, 3}) {
@@ -113,23 +122,21 @@ TEST(RenderCommand, TheFilesDoNotDependOnTheThreadCount) {
     for (const auto& entry : fs::directory_iterator(dir / "figures"))
       files[threads][entry.path().filename().string()] = testing::slurp(entry.path());
   }
-  ::unsetenv("SOURCE_DATE_EPOCH");
   EXPECT_EQ(files[1].size(), 39u);
   for (const int threads : {2, 3}) {
     ASSERT_EQ(files[threads].size(), files[1].size()) << threads;
     for (const auto& [name, bytes] : files[1]) EXPECT_TRUE(files[threads][name] == bytes) << name << " with " << threads << " threads";
   }
-  // The date is the one given (Cairo writes it without PDF's optional "D:").
-  EXPECT_NE(files[1]["coverage_ratio.pdf"].find("/CreationDate (20251224120000Z)"), std::string::npos);
+  // The date is the one given (Cairo 1.16 writes it without PDF's optional "D:").
+  EXPECT_NE(files[1]["coverage_ratio.pdf"].find("20251224120000Z)"), std::string::npos);
 }
 
 TEST(RenderCommand, AMalformedSourceDateEpochIsRefusedForPdfs) {
   TempDir scratch;
   const fs::path dir = copy_smoke(scratch);
-  ASSERT_EQ(::setenv("SOURCE_DATE_EPOCH", "yesterday", 1), 0);
+  const SourceDateEpoch date("yesterday");
   const auto pdf = run_surecover({"render", dir.string(), "--format", "pdf", "--no-runs"}, scratch);
   const auto png = run_surecover({"render", dir.string(), "--format", "png", "--no-runs", "--quiet"}, scratch);
-  ::unsetenv("SOURCE_DATE_EPOCH");
   EXPECT_EQ(pdf.exit_code, 2);
   EXPECT_NE(pdf.err.find("SOURCE_DATE_EPOCH: expected whole seconds since 1970-01-01 UTC, got 'yesterday'"),
             std::string::npos)

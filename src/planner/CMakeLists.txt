@@ -36,6 +36,10 @@ surecover_library(surecover_planner
     plan/route.cpp
     plan/route_paper.cpp
     plan/reverse_delete.cpp
+    plan/route_graph.cpp
+    plan/coverage_candidates.cpp
+    plan/component_chain.cpp
+    plan/component_walker.cpp
     plan/route_tour.cpp
     plan/lemon_graphs.cpp
     plan/coverage_curve.cpp

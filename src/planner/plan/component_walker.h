@@ -1,0 +1,76 @@
+// Purpose: the order of the tour inside one strongly connected component of the route
+// graph: a directed rural postman path from where the walk enters to where it must leave,
+// crossing every chosen edge (or one of its alternatives): a min-cost flow balances the
+// chosen edges with the cheapest deadheading (LEMON's network simplex), shortest paths
+// join what it leaves apart (LEMON's Dijkstra), and an Euler path (LEMON) of the result is
+// the walk. LEMON stays behind plan/lemon_graphs.h.
+#pragma once
+
+#include "planner/plan/lemon_graphs.h"
+#include "planner/plan/route_graph.h"
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+namespace surecover {
+
+// A chosen arc the walk must cross: any of `alternatives` will do (edges from the same
+// source with nearly the same heading, landing in different nodes that hold the same
+// image); the flow picks the one whose landing node needs the least deadheading.
+struct Required {
+  std::size_t arc;                        // route-graph arc
+  std::vector<std::size_t> alternatives;  // route-graph arcs, `arc` among them, all inside the component
+};
+
+// A walk inside one component of the route graph: a directed rural postman path. Arc
+// costs are whole millimetres of EdgeMeasures::length plus one for an edge, 0 for a
+// relaxation; the deadheading uses, from each node, every relaxation and the cheapest
+// edges (all of them when fewer would leave the component apart).
+class ComponentWalker {
+ public:
+  // `nodes`, `arcs`: the component's (ComponentLists); `node_count`: the route graph's;
+  // `measures`: the lengths of the edges the arcs index. Keeps a pointer to `route`.
+  ComponentWalker(const RouteGraph& route, const std::vector<int>& nodes, const std::vector<std::size_t>& arcs,
+                  std::size_t node_count, const EdgeMeasures& measures);
+
+  struct Walk {
+    int start = -1;                  // node the walk starts from
+    std::vector<std::size_t> edges;  // the segment graph's edges crossed, in order
+  };
+
+  // From `entry` (-1: wherever is best) crossing one alternative of every `required` arc to
+  // `exit` (-1: wherever it ends).
+  Walk walk(int entry, int exit, std::vector<Required> required) const;
+
+ private:
+  // Required arcs with their chosen alternatives plus deadheading: an Euler path.
+  struct Balanced {
+    std::vector<lemon_graphs::Arc> arcs;  // cost: -1 - k for required k, else the local arc
+    std::vector<std::size_t> chosen;      // chosen[k]: the route-graph arc crossed for required k
+    int start = -1, end = -1;             // local nodes
+  };
+
+  int local(int node) const { return local_[static_cast<std::size_t>(node)]; }
+  std::vector<std::size_t> edges_of(const std::vector<int>& local_arcs) const;
+  const lemon_graphs::ShortestPaths& paths() const;
+  // Min-cost flow: the deadheading that balances every node's degree, a virtual source and
+  // sink standing for a free start and end, and one node per required arc with
+  // alternatives (it receives the required arc and forwards it, at no cost, to the head of
+  // one alternative).
+  Balanced balance(int entry, int exit, const std::vector<Required>& required) const;
+  // Adds required shortest paths joining every piece of the balanced arcs to the start's
+  // piece, nearest first. False when they were all joined already.
+  bool join_pieces(const Balanced& b, std::vector<Required>& required) const;
+  // The Euler path of the balanced arcs from start to end, as edges (relaxations dropped).
+  std::vector<std::size_t> euler_walk(const Balanced& b) const;
+
+  const RouteGraph* route_;
+  std::vector<int> nodes_;
+  std::vector<std::size_t> arcs_of_;  // travel arc -> route-graph arc
+  std::vector<int> local_;            // node -> local node, -1 outside
+  std::vector<lemon_graphs::Arc> lemon_arcs_;  // travel arcs, by local nodes
+  mutable std::unique_ptr<lemon_graphs::ShortestPaths> paths_;
+};
+
+}  // namespace surecover

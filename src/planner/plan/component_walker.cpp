@@ -17,18 +17,14 @@ constexpr std::size_t kTravelArcs = 12;
 
 ComponentWalker::ComponentWalker(const RouteGraph& route, const std::vector<int>& nodes, const std::vector<std::size_t>& arcs,
                                  std::size_t node_count, const EdgeMeasures& measures)
-    : route_(&route), nodes_(nodes) {
+    : route_(&route), measures_(&measures), nodes_(nodes) {
   local_.assign(node_count, -1);
   for (std::size_t i = 0; i < nodes.size(); ++i) local_[static_cast<std::size_t>(nodes[i])] = static_cast<int>(i);
-  const auto cost = [&](std::size_t a) {
-    const long e = route.arcs[a].edge;
-    return e < 0 ? 0LL : std::llround(1000.0 * measures.length[static_cast<std::size_t>(e)]) + 1;
-  };
   // Deadheading travels a sparse network: from each node every relaxation and its
   // kTravelArcs cheapest edges, when that keeps the component strongly connected;
   // otherwise every arc. Each node's arcs, cheapest first: (cost, arc).
   std::vector<std::vector<std::pair<long long, std::size_t>>> out(nodes.size());
-  for (const std::size_t a : arcs) out[static_cast<std::size_t>(local(route.arcs[a].tail))].push_back({cost(a), a});
+  for (const std::size_t a : arcs) out[static_cast<std::size_t>(local(route.arcs[a].tail))].push_back({arc_cost(a), a});
   for (auto& from : out)
     std::stable_sort(from.begin(), from.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   for (const bool sparse : {true, false}) {
@@ -46,6 +42,11 @@ ComponentWalker::ComponentWalker(const RouteGraph& route, const std::vector<int>
     lemon_graphs::strong_components(static_cast<int>(nodes.size()), lemon_arcs_, &count);
     if (count <= 1) break;
   }
+}
+
+long long ComponentWalker::arc_cost(std::size_t a) const {
+  const long e = route_->arcs[a].edge;
+  return e < 0 ? 0LL : std::llround(1000.0 * measures_->length[static_cast<std::size_t>(e)]) + 1;
 }
 
 ComponentWalker::Walk ComponentWalker::walk(int entry, int exit, std::vector<Required> required) const {
@@ -66,11 +67,15 @@ ComponentWalker::Walk ComponentWalker::walk(int entry, int exit, std::vector<Req
   // may pick other alternatives and so split the arcs anew: after a few rounds every
   // required arc keeps the alternative it has, and the last joins need no new balance.
   for (int round = 0; round < 4 && join_pieces(b, required); ++round) {
+    result.joined = true;
     if (round == 3)
       for (std::size_t k = 0; k < required.size(); ++k) required[k].alternatives = {b.chosen[k]};
     b = balance(entry, exit, required);
   }
-  if (join_pieces(b, required)) b = balance(entry, exit, required);
+  if (join_pieces(b, required)) {
+    result.joined = true;
+    b = balance(entry, exit, required);
+  }
   result.start = nodes_[static_cast<std::size_t>(b.start)];
   result.edges = euler_walk(b);
   return result;
@@ -107,7 +112,7 @@ ComponentWalker::Balanced ComponentWalker::balance(int entry, int exit, const st
     ++supply[static_cast<std::size_t>(task)];
     for (const std::size_t a : r.alternatives) {
       alternative_of.push_back({k, a});
-      network.push_back({task, local(route_->arcs[a].head), 0});
+      network.push_back({task, local(route_->arcs[a].head), arc_cost(a)});
     }
   }
   const std::size_t virtual_begin = network.size();

@@ -30,13 +30,17 @@ struct Required {
 class ComponentWalker {
  public:
   // `nodes`, `arcs`: the component's (ComponentLists); `node_count`: the route graph's;
-  // `measures`: the lengths of the edges the arcs index. Keeps a pointer to `route`.
+  // `measures`: the lengths of the edges the arcs index. Keeps pointers to `route` and `measures`.
   ComponentWalker(const RouteGraph& route, const std::vector<int>& nodes, const std::vector<std::size_t>& arcs,
                   std::size_t node_count, const EdgeMeasures& measures);
 
   struct Walk {
     int start = -1;                  // node the walk starts from
     std::vector<std::size_t> edges;  // the segment graph's edges crossed, in order
+    // Whether the cheapest balancing left pieces apart that shortest paths then joined. If
+    // not, no walk over the travel arcs crossing the required arcs (one alternative each) is
+    // cheaper; if so, one may be (the directed rural postman problem is NP-hard then).
+    bool joined = false;
   };
 
   // From `entry` (-1: wherever is best) crossing one alternative of every `required` arc to
@@ -52,12 +56,14 @@ class ComponentWalker {
   };
 
   int local(int node) const { return local_[static_cast<std::size_t>(node)]; }
+  // Whole millimetres of the arc's edge plus one (no edge of zero cost); 0 for a relaxation.
+  long long arc_cost(std::size_t arc) const;
   std::vector<std::size_t> edges_of(const std::vector<int>& local_arcs) const;
   const lemon_graphs::ShortestPaths& paths() const;
   // Min-cost flow: the deadheading that balances every node's degree, a virtual source and
   // sink standing for a free start and end, and one node per required arc with
-  // alternatives (it receives the required arc and forwards it, at no cost, to the head of
-  // one alternative).
+  // alternatives (it receives the required arc at its tail and forwards it to the head of
+  // one alternative, at that alternative's cost: alternatives differ in length a little).
   Balanced balance(int entry, int exit, const std::vector<Required>& required) const;
   // Adds required shortest paths joining every piece of the balanced arcs to the start's
   // piece, nearest first. False when they were all joined already.
@@ -66,6 +72,7 @@ class ComponentWalker {
   std::vector<std::size_t> euler_walk(const Balanced& b) const;
 
   const RouteGraph* route_;
+  const EdgeMeasures* measures_;
   std::vector<int> nodes_;
   std::vector<std::size_t> arcs_of_;  // travel arc -> route-graph arc
   std::vector<int> local_;            // node -> local node, -1 outside

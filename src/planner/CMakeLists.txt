@@ -39,6 +39,7 @@ surecover_library(surecover_planner
     plan/route_graph.cpp
     plan/coverage_candidates.cpp
     plan/component_chain.cpp
+    plan/euler_path.cpp
     plan/component_walker.cpp
     plan/route_tour.cpp
     plan/lemon_graphs.cpp

@@ -2,7 +2,8 @@
 // graphs whose best walks are known: by hand, and by brute force over every order of the
 // required arcs (shortest paths between them) on random strongly connected digraphs. The
 // walk must be a path, cross every required arc (or one of its alternatives), begin and
-// end where asked, and cost no more than the best walk.
+// end where asked, and cost no more than the best walk; where the order is free, the
+// required arcs asked for first come first.
 #include "planner/plan/component_walker.h"
 
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 #include <cstddef>
 #include <limits>
 #include <numeric>
+#include <initializer_list>
 #include <random>
 #include <string>
 #include <vector>
@@ -24,6 +26,16 @@ constexpr long long kUnreachable = std::numeric_limits<long long>::max() / 4;
 // A route graph of edges (each `metres` long) and relaxations (free arcs
 // that make no step) over nodes 0 .. nodes-1, all of it one strongly connected component.
 struct SmallGraph {
+  struct Edge {
+    int tail, head;
+    double metres;
+  };
+  SmallGraph() = default;
+  // Edges only (no relaxations): edge k is arc k.
+  SmallGraph(int n, std::initializer_list<Edge> edges) : nodes(n) {
+    for (const Edge& e : edges) edge(e.tail, e.head, e.metres);
+  }
+
   int nodes = 0;
   std::vector<RouteGraph::Arc> arcs;
   EdgeMeasures measures;          // per edge
@@ -146,15 +158,8 @@ std::vector<Required> required_arcs(std::initializer_list<std::size_t> arcs) {
 TEST(ComponentWalker, TakesTheShortCutBetweenTwoRequiredArcs) {
   // A triangle 0 -> 1 -> 2 -> 0 of 1 m sides with a 1 m spur 2 -> 3 -> 1, and a 5 m
   // edge 1 -> 3. Crossing 0 -> 1 and then 3 -> 1 from 0: 0 -> 1 -> 2 -> 3 -> 1 (4 m)
-  // beats going straight to 3 (1 + 5 + 1 m). (No relaxations: edge k is arc k.)
-  SmallGraph s;
-  s.nodes = 4;
-  s.edge(0, 1, 1.0);  // 0
-  s.edge(1, 2, 1.0);  // 1
-  s.edge(2, 0, 1.0);  // 2
-  s.edge(1, 3, 5.0);  // 3
-  s.edge(3, 1, 1.0);  // 4
-  s.edge(2, 3, 1.0);  // 5
+  // beats going straight to 3 (1 + 5 + 1 m).
+  const SmallGraph s(4, {{0, 1, 1.0}, {1, 2, 1.0}, {2, 0, 1.0}, {1, 3, 5.0}, {3, 1, 1.0}, {2, 3, 1.0}});
   const auto required = required_arcs({0, 4});
   const Walked w = walk(s, 0, -1, required);
   EXPECT_EQ(w.walk.edges, (std::vector<std::size_t>{0, 1, 5, 4}));
@@ -163,12 +168,7 @@ TEST(ComponentWalker, TakesTheShortCutBetweenTwoRequiredArcs) {
 }
 
 TEST(ComponentWalker, WithoutRequiredArcsGoesTheShortestWayOrStays) {
-  SmallGraph s;
-  s.nodes = 3;
-  s.edge(0, 1, 2.0);
-  s.edge(1, 2, 2.0);
-  s.edge(0, 2, 5.0);
-  s.edge(2, 0, 1.0);
+  const SmallGraph s(3, {{0, 1, 2.0}, {1, 2, 2.0}, {0, 2, 5.0}, {2, 0, 1.0}});
   const Walked there = walk(s, 0, 2, {});
   EXPECT_EQ(there.walk.start, 0);
   EXPECT_EQ(there.walk.edges, (std::vector<std::size_t>{0, 1}));
@@ -179,15 +179,8 @@ TEST(ComponentWalker, WithoutRequiredArcsGoesTheShortestWayOrStays) {
 
 TEST(ComponentWalker, PicksTheAlternativeThatLandsNearestTheNextRequiredArc) {
   // From 0, two interchangeable edges land in 1 or in 2; the next required arc leaves 2.
-  // (No relaxations: edge k is arc k.)
-  SmallGraph s;
-  s.nodes = 4;
-  s.edge(0, 1, 1.0);  // 0: alternative landing in 1
-  s.edge(0, 2, 1.0);  // 1: alternative landing in 2
-  s.edge(2, 3, 1.0);  // 2: required next
-  s.edge(1, 2, 4.0);  // 3
-  s.edge(3, 0, 1.0);  // 4
-  s.edge(2, 1, 1.0);  // 5
+  // Edge 0 lands in 1, its alternative 1 in 2; edge 2 is required next.
+  const SmallGraph s(4, {{0, 1, 1.0}, {0, 2, 1.0}, {2, 3, 1.0}, {1, 2, 4.0}, {3, 0, 1.0}, {2, 1, 1.0}});
   std::vector<Required> required{{0, {0, 1}}, {2, {2}}};
   const Walked w = walk(s, 0, 3, required);
   EXPECT_EQ(w.walk.edges, (std::vector<std::size_t>{1, 2}));
@@ -211,6 +204,14 @@ TEST(ComponentWalker, RelaxationsAreFreeAndMakeNoStep) {
   EXPECT_EQ(w.walk.edges, (std::vector<std::size_t>{0, 1, 2}));
   EXPECT_EQ(check_walk(s, w.walk, 0, 0, required), "");
   EXPECT_EQ(w.cost, best_cost(s, 0, 0, required));
+}
+
+TEST(ComponentWalker, CrossesTheRequiredArcsInTheOrderAskedWhereTheWalkIsFree) {
+  // Two loops from node 0, 0 -> 1 -> 0 and 0 -> 2 -> 0, each with its first arc required:
+  // either order costs the same, and the one asked for first is crossed first.
+  const SmallGraph s(3, {{0, 1, 1.0}, {1, 0, 1.0}, {0, 2, 1.0}, {2, 0, 1.0}});
+  EXPECT_EQ(walk(s, 0, 0, required_arcs({2, 0})).walk.edges, (std::vector<std::size_t>{2, 3, 0, 1}));
+  EXPECT_EQ(walk(s, 0, 0, required_arcs({0, 2})).walk.edges, (std::vector<std::size_t>{0, 1, 2, 3}));
 }
 
 // Random strongly connected digraphs (a cycle through every node plus random arcs, some

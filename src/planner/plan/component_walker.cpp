@@ -1,9 +1,13 @@
 // Purpose: the rural postman walk inside one component (component_walker.h).
 #include "planner/plan/component_walker.h"
 
+#include "planner/plan/euler_path.h"
+
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
+#include <queue>
 #include <utility>
 
 namespace surecover {
@@ -207,17 +211,38 @@ bool ComponentWalker::join_pieces(const Balanced& b, std::vector<Required>& requ
 }
 
 std::vector<std::size_t> ComponentWalker::euler_walk(const Balanced& b) const {
-  std::vector<lemon_graphs::Arc> arcs = b.arcs;
-  if (b.end != b.start) arcs.push_back({b.end, b.start, 0});  // closes the path into a circuit
-  std::vector<int> circuit = lemon_graphs::euler_circuit(static_cast<int>(nodes_.size()), arcs, b.start);
-  if (circuit.empty()) return {};  // unbalanced: cannot happen, the flow balanced it
-  if (b.end != b.start) {
-    const auto closing = std::find(circuit.begin(), circuit.end(), static_cast<int>(b.arcs.size()));
-    std::rotate(circuit.begin(), closing + 1, circuit.end());
-    circuit.pop_back();
+  // Ranks: the required arcs in the order they were asked for (the router's: most useful
+  // first), then the deadheading, each arc by the best required arc it leads to without
+  // crossing one (a search backwards from the required arcs' tails, lowest rank first).
+  const std::size_t n = nodes_.size();
+  constexpr long long kDeadhead = 1LL << 40;  // above every required arc's rank
+  std::vector<long long> best(n, kDeadhead);  // per node
+  std::vector<std::vector<int>> into(n);      // per node: the deadhead arcs into it
+  for (std::size_t i = 0; i < b.arcs.size(); ++i) {
+    const lemon_graphs::Arc& a = b.arcs[i];
+    if (a.cost < 0) best[static_cast<std::size_t>(a.tail)] = std::min(best[static_cast<std::size_t>(a.tail)], -1 - a.cost);
+    else into[static_cast<std::size_t>(a.head)].push_back(static_cast<int>(i));
   }
-  std::vector<std::size_t> walk;
-  for (const int k : circuit) {
+  using Item = std::pair<long long, int>;  // (rank, node)
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  for (std::size_t v = 0; v < n; ++v)
+    if (best[v] < kDeadhead) queue.push({best[v], static_cast<int>(v)});
+  while (!queue.empty()) {
+    const auto [rank, v] = queue.top();
+    queue.pop();
+    if (rank > best[static_cast<std::size_t>(v)]) continue;
+    for (const int i : into[static_cast<std::size_t>(v)]) {
+      const auto u = static_cast<std::size_t>(b.arcs[static_cast<std::size_t>(i)].tail);
+      if (rank < best[u]) best[u] = rank, queue.push({rank, static_cast<int>(u)});
+    }
+  }
+  std::vector<RankedArc> ranked;
+  ranked.reserve(b.arcs.size());
+  for (const lemon_graphs::Arc& a : b.arcs)
+    ranked.push_back({a.tail, a.head, a.cost < 0 ? -1 - a.cost : kDeadhead + best[static_cast<std::size_t>(a.head)]});
+  const std::vector<int> order = ranked_euler_path(static_cast<int>(n), ranked, b.start, b.end);
+  std::vector<std::size_t> walk;  // empty when unbalanced: cannot happen, the flow balanced it
+  for (const int k : order) {
     const long long tag = b.arcs[static_cast<std::size_t>(k)].cost;
     const std::size_t a = tag < 0 ? b.chosen[static_cast<std::size_t>(-1 - tag)] : arcs_of_[static_cast<std::size_t>(tag)];
     if (route_->arcs[a].edge >= 0) walk.push_back(static_cast<std::size_t>(route_->arcs[a].edge));

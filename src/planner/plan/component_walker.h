@@ -2,8 +2,9 @@
 // graph: a directed rural postman path from where the walk enters to where it must leave,
 // crossing every chosen edge (or one of its alternatives): a min-cost flow balances the
 // chosen edges with the cheapest deadheading (LEMON's network simplex), shortest paths
-// join what it leaves apart (LEMON's Dijkstra), and an Euler path (LEMON) of the result is
-// the walk. LEMON stays behind plan/lemon_graphs.h.
+// join what it leaves apart (LEMON's Dijkstra), and an Euler path of the result that takes
+// the required arcs in the order asked where it is free to (plan/euler_path.h) is the
+// walk. LEMON stays behind plan/lemon_graphs.h.
 #pragma once
 
 #include "planner/plan/lemon_graphs.h"
@@ -44,7 +45,7 @@ class ComponentWalker {
   };
 
   // From `entry` (-1: wherever is best) crossing one alternative of every `required` arc to
-  // `exit` (-1: wherever it ends).
+  // `exit` (-1: wherever it ends); `required` in the order wanted (earlier: sooner).
   Walk walk(int entry, int exit, std::vector<Required> required) const;
 
  private:
@@ -68,7 +69,9 @@ class ComponentWalker {
   // Adds required shortest paths joining every piece of the balanced arcs to the start's
   // piece, nearest first. False when they were all joined already.
   bool join_pieces(const Balanced& b, std::vector<Required>& required) const;
-  // The Euler path of the balanced arcs from start to end, as edges (relaxations dropped).
+  // An Euler path of the balanced arcs from start to end, as edges (relaxations dropped): of
+  // the many with the same length, one that crosses the required arcs asked for first
+  // early (plan/euler_path.h).
   std::vector<std::size_t> euler_walk(const Balanced& b) const;
 
   const RouteGraph* route_;

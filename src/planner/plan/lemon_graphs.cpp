@@ -1,4 +1,4 @@
-// Purpose: min-cost flow, Dijkstra and Euler circuits from LEMON. Built as C++17 (see the
+// Purpose: strongly connected components, min-cost flow and Dijkstra from LEMON. Built as C++17 (see the
 // header); it includes no C++20 header of ours.
 #include "planner/plan/lemon_graphs.h"
 
@@ -6,7 +6,6 @@
 
 #include <lemon/connectivity.h>
 #include <lemon/dijkstra.h>
-#include <lemon/euler.h>
 #include <lemon/network_simplex.h>
 #include <lemon/smart_graph.h>
 #include <lemon/static_graph.h>
@@ -74,16 +73,6 @@ std::optional<std::vector<long long>> min_cost_flow(int nodes, const std::vector
   std::vector<long long> flow(arcs.size());
   for (std::size_t i = 0; i < arcs.size(); ++i) flow[i] = simplex.flow(b.arcs[i]);
   return flow;
-}
-
-std::vector<int> euler_circuit(int nodes, const std::vector<Arc>& arcs, int start) {
-  const Built b(nodes, arcs);
-  std::vector<int> order;
-  order.reserve(arcs.size());
-  for (lemon::DiEulerIt<Digraph> e(b.g, b.nodes[static_cast<std::size_t>(start)]); e != lemon::INVALID; ++e)
-    order.push_back(b.g.id(Digraph::Arc(e)));
-  if (order.size() != arcs.size()) return {};
-  return order;
 }
 
 struct ShortestPaths::Impl {

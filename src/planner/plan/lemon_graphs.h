@@ -1,5 +1,5 @@
 // Purpose: the graph algorithms the tour router takes from LEMON (Debian liblemon-dev):
-// min-cost flow (network simplex), shortest paths (Dijkstra) and Euler circuits, behind
+// strongly connected components, min-cost flow (network simplex) and shortest paths (Dijkstra), behind
 // plain types. LEMON 1.3's maps do not compile as C++20 (std::allocator::construct is gone),
 // so only lemon_graphs.cpp includes it and is built as C++17; this header stays C++17 too.
 #pragma once
@@ -27,10 +27,6 @@ std::vector<int> strong_components(int nodes, const std::vector<Arc>& arcs, int*
 // send; they sum to zero): the flow on each arc, or nullopt when no flow meets them.
 std::optional<std::vector<long long>> min_cost_flow(int nodes, const std::vector<Arc>& arcs,
                                                     const std::vector<long long>& supply);
-
-// An Euler circuit from `start` using every arc once (indices into `arcs`, in walking
-// order), or empty when the arcs have none (unbalanced, or apart from `start`).
-std::vector<int> euler_circuit(int nodes, const std::vector<Arc>& arcs, int start);
 
 struct Path {
   int target = -1;       // the node reached, -1 when none can be

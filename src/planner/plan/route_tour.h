@@ -14,8 +14,9 @@
 //    tolerance (reverse delete on per-sample counts).
 // 3. Order: in each component, a min-cost flow (LEMON's network simplex) over every edge
 //    balances the chosen edges' degrees with the cheapest deadheading, pieces left apart
-//    are joined by shortest paths (LEMON's Dijkstra), and the Euler path (LEMON) of the
-//    result is the walk. With a coverage target, a second reverse delete drops chosen
+//    are joined by shortest paths (LEMON's Dijkstra), and an Euler path of the
+//    result that crosses the chosen edges in the order chosen where it is free to is
+//    the walk. With a coverage target, a second reverse delete drops chosen
 //    edges the deadheads covered and the walk is made again (without one, that lost more
 //    than the tolerance: the new walk has other deadheads).
 // Budgets: a coverage target stops the choice once reached; a maximum length keeps the

@@ -43,8 +43,6 @@ constexpr double kToleranceSpent = 0.5;
 // 0.0010 and 0.0012 of W against Algorithm 1 over the same graph.
 constexpr double kSliverSamplesPerDrop = 1.0;
 
-Vec2 middle(const Vec2& a, const Vec2& b) { return 0.5 * (a + b); }
-
 }  // namespace
 
 Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
@@ -298,7 +296,9 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
     if (start.first_step) headings.push_back(start.first_step->u);
     for (const std::size_t e : r.steps) headings.push_back(g.edges()[e].u);
     const Node& s = g.nodes()[static_cast<std::size_t>(std::max(r.start_node, 0))];
-    return nominal_step_lengths(in.map.rays(), start.state ? start.state->p : middle(s.p, s.q), headings);
+    // From where the plan says the robot starts (plan_coverage: the given start, or the
+    // start node's middle state, on its arc for a node on an arc).
+    return nominal_step_lengths(in.map.rays(), start.state ? start.state->p : middle_state(s, in.map.cspace()), headings);
   };
   const auto total = [](const std::vector<double>& l) { return std::accumulate(l.begin(), l.end(), 0.0); };
   if (settings.max_length && total(nominal_lengths(walked)) > *settings.max_length) {

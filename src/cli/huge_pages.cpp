@@ -27,7 +27,7 @@
 namespace surecover::cli {
 
 std::optional<std::string> huge_page_tunables(const char* current_tunables, const char* setting) {
-  if (setting != nullptr && std::strcmp(setting, "0") == 0) return std::nullopt;
+  if (setting == nullptr || std::strcmp(setting, "1") != 0) return std::nullopt;  // opt-in
   const std::string current = current_tunables != nullptr ? current_tunables : "";
   if (current.find("glibc.malloc.hugetlb") != std::string::npos) return std::nullopt;  // the user's choice
   return current.empty() ? "glibc.malloc.hugetlb=1" : current + ":glibc.malloc.hugetlb=1";

@@ -1,9 +1,10 @@
-// Purpose: the planning commands' large allocations on transparent huge pages. glibc's
-// malloc (2.35 and later) asks the kernel to back its heaps and large blocks with 2 MiB
-// pages when the tunable glibc.malloc.hugetlb=1 is set, and reads tunables only when a
-// process starts: so the command re-executes itself once with the tunable added. The plans
-// are the same; only the page faults of large, short-lived buffers (the graph's edges, the
-// route graph, the flows) get fewer (docs/PERFORMANCE.md).
+// Purpose: the planning commands' large allocations on transparent huge pages, when asked
+// for (SURECOVER_HUGE_PAGES=1). glibc's malloc (2.35 and later) asks the kernel to back its
+// heaps and large blocks with 2 MiB pages when the tunable glibc.malloc.hugetlb=1 is set,
+// and reads tunables only when a process starts: so the command re-executes itself once
+// with the tunable added. The plans are the same; the page faults of large, short-lived
+// buffers get fewer but each costs a 2 MiB page, which is faster on some machines and
+// slower on others (docs/PERFORMANCE.md: off by default since 2026-12-24).
 #pragma once
 
 #include <optional>
@@ -12,8 +13,8 @@
 namespace surecover::cli {
 
 // The GLIBC_TUNABLES value to re-execute with, given the current one (nullptr: unset) and
-// SURECOVER_HUGE_PAGES (nullptr: unset; "0" turns huge pages off); nullopt when the process
-// should run as it is: turned off, or the user set glibc.malloc.hugetlb already.
+// SURECOVER_HUGE_PAGES (nullptr: unset; only "1" turns huge pages on); nullopt when the
+// process should run as it is: not asked for, or the user set glibc.malloc.hugetlb already.
 std::optional<std::string> huge_page_tunables(const char* current_tunables, const char* setting);
 
 // Re-executes this process (the file /proc/self/exe names, the same arguments) with

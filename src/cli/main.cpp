@@ -17,8 +17,8 @@
 #include <string>
 
 int main(int argc, char** argv) {
-  // The commands that plan, check or draw plans allocate large buffers: on huge pages
-  // (huge_pages.h). The others start once, quickly.
+  // The commands that plan, check or draw plans allocate large buffers: on huge pages when
+  // SURECOVER_HUGE_PAGES=1 asks for them (huge_pages.h). The others start once, quickly.
   if (argc > 1)
     for (const char* heavy : {"plan", "batch", "validate", "report", "render", "animate", "import"})
       if (std::strcmp(argv[1], heavy) == 0) surecover::cli::reexec_with_huge_pages(argv);

@@ -27,17 +27,20 @@ namespace {
 using testing::Child;
 using testing::slurp;
 
-TEST(HugePageTunables, AddsTheTunableToWhatIsSet) {
-  EXPECT_EQ(huge_page_tunables(nullptr, nullptr), "glibc.malloc.hugetlb=1");
-  EXPECT_EQ(huge_page_tunables("", nullptr), "glibc.malloc.hugetlb=1");
+TEST(HugePageTunables, AddsTheTunableToWhatIsSetWhenAskedFor) {
+  EXPECT_EQ(huge_page_tunables(nullptr, "1"), "glibc.malloc.hugetlb=1");
+  EXPECT_EQ(huge_page_tunables("", "1"), "glibc.malloc.hugetlb=1");
   EXPECT_EQ(huge_page_tunables("glibc.malloc.check=3", "1"), "glibc.malloc.check=3:glibc.malloc.hugetlb=1");
 }
 
-TEST(HugePageTunables, KeepsTheUsersChoiceAndTheOptOut) {
-  EXPECT_EQ(huge_page_tunables("glibc.malloc.hugetlb=0", nullptr), std::nullopt);
-  EXPECT_EQ(huge_page_tunables("glibc.malloc.check=3:glibc.malloc.hugetlb=2", nullptr), std::nullopt);
+TEST(HugePageTunables, LeavesTheProcessAsItIsUnlessAskedForOrWhenTheUserChose) {
+  EXPECT_EQ(huge_page_tunables(nullptr, nullptr), std::nullopt);  // off by default
+  EXPECT_EQ(huge_page_tunables("glibc.malloc.check=3", nullptr), std::nullopt);
   EXPECT_EQ(huge_page_tunables(nullptr, "0"), std::nullopt);
-  EXPECT_EQ(huge_page_tunables("glibc.malloc.check=3", "0"), std::nullopt);
+  EXPECT_EQ(huge_page_tunables(nullptr, ""), std::nullopt);
+  EXPECT_EQ(huge_page_tunables(nullptr, "yes"), std::nullopt);
+  EXPECT_EQ(huge_page_tunables("glibc.malloc.hugetlb=0", "1"), std::nullopt);
+  EXPECT_EQ(huge_page_tunables("glibc.malloc.check=3:glibc.malloc.hugetlb=2", "1"), std::nullopt);
 }
 
 // Sets (or, with nullptr, unsets) an environment variable for one test.
@@ -103,20 +106,20 @@ Observed plan_through_fifo(const testing::TempDir& dir, const std::string& name)
   return seen;
 }
 
-TEST(HugePages, PlanRunsWithTheTunableUnlessTurnedOffOrSetByTheUser) {
+TEST(HugePages, PlanRunsWithTheTunableOnlyWhenAskedForAndNotSetByTheUser) {
   if (!reexec_supported()) GTEST_SKIP() << "this build never re-executes (a sanitizer build, or not glibc on Linux)";
   testing::TempDir dir;
   Observed on, off, users;
   {
-    const ScopedEnv tunables("GLIBC_TUNABLES", nullptr), setting("SURECOVER_HUGE_PAGES", nullptr);
+    const ScopedEnv tunables("GLIBC_TUNABLES", nullptr), setting("SURECOVER_HUGE_PAGES", "1");
     on = plan_through_fifo(dir, "on");
   }
   {
-    const ScopedEnv tunables("GLIBC_TUNABLES", nullptr), setting("SURECOVER_HUGE_PAGES", "0");
+    const ScopedEnv tunables("GLIBC_TUNABLES", nullptr), setting("SURECOVER_HUGE_PAGES", nullptr);
     off = plan_through_fifo(dir, "off");
   }
   {
-    const ScopedEnv tunables("GLIBC_TUNABLES", "glibc.malloc.hugetlb=0"), setting("SURECOVER_HUGE_PAGES", nullptr);
+    const ScopedEnv tunables("GLIBC_TUNABLES", "glibc.malloc.hugetlb=0"), setting("SURECOVER_HUGE_PAGES", "1");
     users = plan_through_fifo(dir, "users");
   }
   EXPECT_EQ(on.tunables, std::optional<std::string>("glibc.malloc.hugetlb=1"));
@@ -155,7 +158,7 @@ TEST(HugePages, PlanRunThroughTheDynamicLoaderStillPlans) {
   const std::string loader = interpreter_of(SURECOVER_BINARY);
   if (loader.empty()) GTEST_SKIP() << SURECOVER_BINARY << " names no dynamic loader";
   testing::TempDir dir;
-  const ScopedEnv tunables("GLIBC_TUNABLES", nullptr), setting("SURECOVER_HUGE_PAGES", nullptr);
+  const ScopedEnv tunables("GLIBC_TUNABLES", nullptr), setting("SURECOVER_HUGE_PAGES", "1");
   const std::string command = loader + " " + SURECOVER_BINARY + " plan " + testing::repo_path("maps/small/square.yaml") +
                               " --theta-max 4 --out " + (dir / "out").string() + " > " + (dir / "log").string() + " 2>&1";
   const int status = std::system(command.c_str());

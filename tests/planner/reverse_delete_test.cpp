@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cstddef>
+#include <queue>
+#include <random>
 #include <vector>
 
 namespace surecover {
@@ -16,6 +18,8 @@ struct Instance {
   std::vector<std::vector<int>> covers;  // per edge: its samples
   std::vector<double> metres;
   std::vector<int> counts;
+  std::size_t asked = 0;      // unique counts asked for
+  std::size_t overshoot = 0;  // how far above the limit an edge that passes it reports
 
   Instance(std::vector<std::vector<int>> c, std::vector<double> m, int samples)
       : covers(std::move(c)), metres(std::move(m)), counts(static_cast<std::size_t>(samples), 0) {
@@ -25,10 +29,11 @@ struct Instance {
   DropCandidates candidates() {
     DropCandidates d;
     d.count = covers.size();
-    d.unique = [this](std::size_t i) {
+    d.unique = [this](std::size_t i, std::size_t limit) {
       std::size_t n = 0;
       for (const int s : covers[i]) n += counts[static_cast<std::size_t>(s)] == 1;
-      return n;
+      ++asked;
+      return n > limit ? limit + 1 + overshoot : n;  // any value above the limit will do
     };
     d.remove = [this](std::size_t i) {
       for (const int s : covers[i]) --counts[static_cast<std::size_t>(s)];
@@ -95,6 +100,78 @@ TEST(ReverseDelete, LongerEdgesGoFirstForTheSameCharge) {
   double budget = 4.0;
   EXPECT_EQ(reverse_delete(in.candidates(), budget, 0.0), (std::vector<char>{0, 1, 1}));
   EXPECT_DOUBLE_EQ(budget, 0.0);
+}
+
+// The rule the header states, counting every edge exactly each time it is looked at: the
+// oracle for the capped counts below.
+std::vector<char> drops_counting_everything(Instance& in, double& budget, double charge) {
+  struct Entry {
+    double ratio;
+    std::size_t unique, index;
+    bool operator>(const Entry& o) const { return ratio != o.ratio ? ratio > o.ratio : index > o.index; }
+  };
+  const auto unique = [&](std::size_t i) {
+    std::size_t n = 0;
+    for (const int s : in.covers[i]) n += in.counts[static_cast<std::size_t>(s)] == 1;
+    return n;
+  };
+  const auto entry = [&](std::size_t i, std::size_t u) {
+    return Entry{(static_cast<double>(u) + charge) / in.metres[i], u, i};
+  };
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  for (std::size_t i = 0; i < in.covers.size(); ++i) queue.push(entry(i, unique(i)));
+  std::vector<char> dropped(in.covers.size(), 0);
+  while (!queue.empty()) {
+    const Entry top = queue.top();
+    queue.pop();
+    const std::size_t u = unique(top.index);
+    if (u != top.unique) {
+      queue.push(entry(top.index, u));
+      continue;
+    }
+    if (static_cast<double>(u) + charge > budget) continue;
+    budget -= static_cast<double>(u) + charge;
+    for (const int s : in.covers[top.index]) --in.counts[static_cast<std::size_t>(s)];
+    dropped[top.index] = 1;
+  }
+  return dropped;
+}
+
+TEST(ReverseDelete, CountsNoFurtherThanTheBudgetAndDropsWhatExactCountsWould) {
+  // Random instances: edges over 60 samples, budgets from none to most of them. The
+  // capped counts (whatever an edge past the limit reports) drop exactly the edges that
+  // exact counts drop, and leave the same budget; edges that can no longer fit are not
+  // counted again.
+  std::mt19937 rng(20261224);
+  std::size_t asked_capped = 0, asked_exact_calls = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int samples = 60;
+    const int edges = 1 + static_cast<int>(rng() % 14);
+    std::vector<std::vector<int>> covers;
+    std::vector<double> metres;
+    for (int e = 0; e < edges; ++e) {
+      const int from = static_cast<int>(rng() % samples);
+      const int length = 1 + static_cast<int>(rng() % 20);
+      covers.push_back(range(from, std::min(samples, from + length)));
+      metres.push_back(0.5 + static_cast<double>(rng() % 40) / 4.0);
+    }
+    const double start = static_cast<double>(rng() % 30) + (rng() % 2 ? 0.5 : 0.0);
+    const double charge = static_cast<double>(rng() % 3);
+    Instance exact(covers, metres, samples);
+    double exact_budget = start;
+    const std::vector<char> expected = drops_counting_everything(exact, exact_budget, charge);
+    for (const std::size_t overshoot : {std::size_t{0}, std::size_t{1000}}) {
+      Instance capped(covers, metres, samples);
+      capped.overshoot = overshoot;
+      double budget = start;
+      EXPECT_EQ(reverse_delete(capped.candidates(), budget, charge), expected) << "trial " << trial;
+      EXPECT_DOUBLE_EQ(budget, exact_budget) << "trial " << trial;
+      EXPECT_EQ(capped.counts, exact.counts) << "trial " << trial;
+      if (overshoot == 0) asked_capped += capped.asked;
+    }
+    asked_exact_calls += 2 * covers.size();  // at least: once ranked, once checked
+  }
+  EXPECT_LT(asked_capped, asked_exact_calls);
 }
 
 TEST(ReverseDelete, NothingToDrop) {

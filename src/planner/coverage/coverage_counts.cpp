@@ -71,7 +71,8 @@ void CoverageCounts::remove_samples(std::size_t i0, std::size_t i1) {
 
 std::size_t CoverageCounts::unique_samples(std::size_t i0, std::size_t i1) const {
   std::size_t n = 0;
-  for (std::size_t i = i0; i <= i1; ++i) n += inside_[i] && count_[i] == 1 ? 1 : 0;
+  // Samples outside W are never counted (add_samples), so a count of 1 is inside.
+  for (std::size_t i = i0; i <= i1; ++i) n += count_[i] == 1 ? 1 : 0;
   return n;
 }
 
@@ -100,6 +101,16 @@ void CoverageCounts::remove(const CoverageGrid::SampleRows& rows) {
 std::size_t CoverageCounts::unique(const CoverageGrid::SampleRows& rows) const {
   std::size_t n = 0;
   for_each_sample_row(rows, [&](std::size_t i0, std::size_t i1) { n += unique_samples(i0, i1); });
+  return n;
+}
+
+std::size_t CoverageCounts::unique(const CoverageGrid::SampleRows& rows, std::size_t limit) const {
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < rows.c0.size() && n <= limit; ++k) {
+    const long r = rows.first_row + static_cast<long>(k);
+    if (rows.c0[k] <= rows.c1[k] && r >= 0 && r < rows_)
+      n += unique_samples(static_cast<std::size_t>(r * cols_ + rows.c0[k]), static_cast<std::size_t>(r * cols_ + rows.c1[k]));
+  }
   return n;
 }
 

@@ -31,6 +31,9 @@ class CoverageCounts {
   void add(const CoverageGrid::SampleRows& rows);
   void remove(const CoverageGrid::SampleRows& rows);
   std::size_t unique(const CoverageGrid::SampleRows& rows) const;
+  // The same, counted exactly up to `limit`: any value above `limit` means more than it
+  // (the count stops at the first row that passes it).
+  std::size_t unique(const CoverageGrid::SampleRows& rows, std::size_t limit) const;
   // Samples inside W covered by at least one region.
   std::size_t covered() const { return covered_; }
 

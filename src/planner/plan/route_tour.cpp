@@ -199,7 +199,7 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
       if (!added[e]) counts.add(in.regions(e)), added[e] = 1;
     DropCandidates drops;
     drops.count = tasks.size();
-    drops.unique = [&](std::size_t i) { return counts.unique(rows_of_chosen(tasks[i])); };
+    drops.unique = [&](std::size_t i, std::size_t limit) { return counts.unique(rows_of_chosen(tasks[i]), limit); };
     drops.remove = [&](std::size_t i) { counts.remove(rows_of_chosen(tasks[i])); };
     drops.metres = [&](std::size_t i) { return cost(tasks[i]); };
     const std::vector<char> dropped = reverse_delete(drops, budget, kSliverSamplesPerDrop);

@@ -143,6 +143,8 @@ std::string metadata(const ResultInput& result) {
   if (m.contains("wall_s") && m["wall_s"].is_number()) meta_row(out, "wall time", fixed(m["wall_s"].get<double>(), 1) + " s");
   if (m.contains("peak_rss_mb") && m["peak_rss_mb"].is_number())
     meta_row(out, "peak resident memory", fixed(m["peak_rss_mb"].get<double>(), 0) + " MB");
+  if (m.contains("glibc_tunables") && m["glibc_tunables"].is_string())
+    meta_row(out, "glibc tunables", json_text(m, "glibc_tunables"));
   out += "</dl>\n";
   if (!result.environments.empty()) {
     out += "<table id=\"environments\">\n<caption>Environments</caption>\n<thead><tr><th class=\"text\">environment</th>"

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <mutex>
@@ -47,6 +48,13 @@ std::string host_name() {
   char buffer[256] = {};
   if (::gethostname(buffer, sizeof buffer - 1) != 0) return "unknown";
   return buffer;
+}
+
+// glibc's allocator settings this process runs with (GLIBC_TUNABLES; null when unset):
+// they move the timings (huge pages: docs/PERFORMANCE.md), never the results.
+json glibc_tunables() {
+  const char* value = std::getenv("GLIBC_TUNABLES");
+  return value != nullptr ? json(value) : json(nullptr);
 }
 
 double peak_rss_mb() {
@@ -478,6 +486,7 @@ BatchOutcome run_batch(const BatchConfig& config, const BatchOptions& options) {
       {"host", host_name()},
       {"threads", jobs_threads},
       {"peak_rss_mb", peak_rss_mb()},
+      {"glibc_tunables", glibc_tunables()},
       {"figures", figures_json(config.figures)},
       {"animations", animations_json(config.animations)},
       {"viewers", config.viewers},

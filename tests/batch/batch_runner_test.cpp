@@ -170,6 +170,9 @@ TEST_F(BatchRunner, ManifestDescribesTheRun) {
   char host[256] = {};
   ASSERT_EQ(::gethostname(host, sizeof host - 1), 0);
   EXPECT_EQ(m["host"], std::string(host));
+  // The allocator settings the timings were taken with (SURECOVER_HUGE_PAGES=1 adds one).
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  EXPECT_EQ(m["glibc_tunables"], tunables != nullptr ? json(tunables) : json(nullptr));
   const std::regex utc("\\d{4}-\\d\\d-\\d\\dT\\d\\d:\\d\\d:\\d\\dZ");
   const std::string started = m["started_at"].get<std::string>();
   const std::string finished = m["finished_at"].get<std::string>();

@@ -93,6 +93,22 @@ TEST(IndexHtml, ReportCommandIsDeterministicAndWorksWithoutFigures) {
   EXPECT_EQ(html_table(bare, "runs").size(), html_table(first, "runs").size());
 }
 
+TEST(IndexHtml, TheAllocatorSettingsTheTimingsWereTakenWithAreShown) {
+  const TempDir scratch;
+  const fs::path dir = scratch / "result";
+  copy_tree(smoke_results(), dir);
+  std::string manifest = slurp(dir / "manifest.json");
+  const std::size_t at = manifest.find("\"glibc_tunables\": ");
+  ASSERT_NE(at, std::string::npos) << manifest;
+  const std::size_t end = manifest.find_first_of(",\n", at);
+  manifest.replace(at, end - at, "\"glibc_tunables\": \"glibc.malloc.hugetlb=1\"");
+  io::write_file_atomically(dir / "manifest.json", manifest);
+  ASSERT_EQ(run_surecover({"report", dir.string(), "--quiet"}, scratch.path()).exit_code, 0);
+  const std::string html = slurp(dir / "index.html");
+  EXPECT_NE(html.find("glibc tunables"), std::string::npos);
+  EXPECT_NE(html.find("glibc.malloc.hugetlb=1"), std::string::npos);
+}
+
 TEST(IndexHtml, FailedJobsAreListedWithTheirErrors) {
   const TempDir scratch;
   const fs::path dir = scratch / "result";

@@ -472,6 +472,12 @@ TEST(CoverageCounts, SampleRowsCountWhatTheirRegionCounts) {
   for (std::size_t k = 0; k < steps.size(); k += 2) {
     const std::size_t u = by_region.unique(steps[k]);
     EXPECT_EQ(by_rows.unique(grid.rows_of(steps[k])), u) << k;
+    // Counted up to a limit: exact when within it, above it when not.
+    for (const std::size_t limit : {std::size_t{0}, u / 2, u, u + 1}) {
+      const std::size_t capped = by_rows.unique(grid.rows_of(steps[k]), limit);
+      if (u <= limit) EXPECT_EQ(capped, u) << k << " limit " << limit;
+      else EXPECT_GT(capped, limit) << k << " limit " << limit;
+    }
     unique_total += u;
     by_region.remove(steps[k]);
     by_rows.remove(grid.rows_of(steps[k]));

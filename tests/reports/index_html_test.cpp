@@ -7,6 +7,7 @@
 #include "reports/reports_test_support.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 
@@ -97,12 +98,10 @@ TEST(IndexHtml, TheAllocatorSettingsTheTimingsWereTakenWithAreShown) {
   const TempDir scratch;
   const fs::path dir = scratch / "result";
   copy_tree(smoke_results(), dir);
-  std::string manifest = slurp(dir / "manifest.json");
-  const std::size_t at = manifest.find("\"glibc_tunables\": ");
-  ASSERT_NE(at, std::string::npos) << manifest;
-  const std::size_t end = manifest.find_first_of(",\n", at);
-  manifest.replace(at, end - at, "\"glibc_tunables\": \"glibc.malloc.hugetlb=1\"");
-  io::write_file_atomically(dir / "manifest.json", manifest);
+  nlohmann::json manifest = nlohmann::json::parse(slurp(dir / "manifest.json"));
+  ASSERT_TRUE(manifest.contains("glibc_tunables"));  // null unless the smoke batch had it set
+  manifest["glibc_tunables"] = "glibc.malloc.hugetlb=1";
+  io::write_file_atomically(dir / "manifest.json", manifest.dump(2));
   ASSERT_EQ(run_surecover({"report", dir.string(), "--quiet"}, scratch.path()).exit_code, 0);
   const std::string html = slurp(dir / "index.html");
   EXPECT_NE(html.find("glibc tunables"), std::string::npos);

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <type_traits>
 
 namespace surecover {
 
@@ -45,12 +47,18 @@ void CoverageCounts::for_each_sample_row(const StepRegion& region, Fn&& fn) cons
   }
 }
 
+// `fn` may return false to stop at that row.
 template <typename Fn>
 void CoverageCounts::for_each_sample_row(const CoverageGrid::SampleRows& rows, Fn&& fn) const {
   for (std::size_t k = 0; k < rows.c0.size(); ++k) {
     const long r = rows.first_row + static_cast<long>(k);
-    if (rows.c0[k] <= rows.c1[k] && r >= 0 && r < rows_)
-      fn(static_cast<std::size_t>(r * cols_ + rows.c0[k]), static_cast<std::size_t>(r * cols_ + rows.c1[k]));
+    if (!(rows.c0[k] <= rows.c1[k] && r >= 0 && r < rows_)) continue;
+    const auto i0 = static_cast<std::size_t>(r * cols_ + rows.c0[k]), i1 = static_cast<std::size_t>(r * cols_ + rows.c1[k]);
+    if constexpr (std::is_same_v<std::invoke_result_t<Fn&, std::size_t, std::size_t>, bool>) {
+      if (!fn(i0, i1)) return;
+    } else {
+      fn(i0, i1);
+    }
   }
 }
 
@@ -99,18 +107,15 @@ void CoverageCounts::remove(const CoverageGrid::SampleRows& rows) {
 }
 
 std::size_t CoverageCounts::unique(const CoverageGrid::SampleRows& rows) const {
-  std::size_t n = 0;
-  for_each_sample_row(rows, [&](std::size_t i0, std::size_t i1) { n += unique_samples(i0, i1); });
-  return n;
+  return unique(rows, std::numeric_limits<std::size_t>::max());
 }
 
 std::size_t CoverageCounts::unique(const CoverageGrid::SampleRows& rows, std::size_t limit) const {
   std::size_t n = 0;
-  for (std::size_t k = 0; k < rows.c0.size() && n <= limit; ++k) {
-    const long r = rows.first_row + static_cast<long>(k);
-    if (rows.c0[k] <= rows.c1[k] && r >= 0 && r < rows_)
-      n += unique_samples(static_cast<std::size_t>(r * cols_ + rows.c0[k]), static_cast<std::size_t>(r * cols_ + rows.c1[k]));
-  }
+  for_each_sample_row(rows, [&](std::size_t i0, std::size_t i1) {
+    n += unique_samples(i0, i1);
+    return n <= limit;
+  });
   return n;
 }
 

@@ -76,27 +76,36 @@ OccupancyGrid parse_movingai_map(const std::string& text, const std::string& ori
   if (!(cell_size > 0.0) || !std::isfinite(cell_size))
     fail(origin, 0, 0, "the cell size of a Moving AI map must be a positive number of metres");
   const std::vector<Line> lines = split_lines(text);
-  if (lines.size() < 4) {
+  // The "type" line may be missing (maps written by hand for MAPF solvers omit it): the
+  // header is then "height", "width", "map".
+  const auto is_key = [](std::string_view t, std::string_view key) {
+    return t.substr(0, key.size()) == key && t.size() > key.size() && (t[key.size()] == ' ' || t[key.size()] == '\t');
+  };
+  const std::string_view first = lines.empty() ? std::string_view{} : trim(lines[0].text);
+  const std::size_t sizes = is_key(first, "height") || is_key(first, "width") ? 0 : 1;  // index of the first size line
+  const std::size_t header = sizes + 3;                                                  // lines before the rows
+  if (lines.size() < header) {
     fail(origin, static_cast<int>(lines.size()) + (lines.empty() ? 1 : 0), 0,
          "bad Moving AI header: expected the lines 'type', 'height', 'width' and 'map', the file ends first");
   }
-  value_of(origin, lines[0], "type");
+  if (sizes == 1) value_of(origin, lines[0], "type");
   int height = 0, width = 0;
-  if (trim(lines[1].text).substr(0, 5) == "width") {
-    width = side_of(origin, lines[1], "width");
-    height = side_of(origin, lines[2], "height");
+  if (trim(lines[sizes].text).substr(0, 5) == "width") {
+    width = side_of(origin, lines[sizes], "width");
+    height = side_of(origin, lines[sizes + 1], "height");
   } else {
-    height = side_of(origin, lines[1], "height");
-    width = side_of(origin, lines[2], "width");
+    height = side_of(origin, lines[sizes], "height");
+    width = side_of(origin, lines[sizes + 1], "width");
   }
-  if (trim(lines[3].text) != "map")
-    fail(origin, lines[3].number, 0, "bad Moving AI header: expected 'map', got '" + std::string(trim(lines[3].text)) + "'");
+  const Line& map_line = lines[sizes + 2];
+  if (trim(map_line.text) != "map")
+    fail(origin, map_line.number, 0, "bad Moving AI header: expected 'map', got '" + std::string(trim(map_line.text)) + "'");
   std::size_t last = lines.size();  // drop trailing blank lines
-  while (last > 4 && trim(lines[last - 1].text).empty()) --last;
-  const std::size_t rows = last - 4;
+  while (last > header && trim(lines[last - 1].text).empty()) --last;
+  const std::size_t rows = last - header;
   if (rows != static_cast<std::size_t>(height)) {
-    const int where = rows < static_cast<std::size_t>(height) ? (last > 4 ? lines[last - 1].number : lines[3].number)
-                                                             : lines[4 + height].number;
+    const int where = rows < static_cast<std::size_t>(height) ? (last > header ? lines[last - 1].number : map_line.number)
+                                                             : lines[header + height].number;
     fail(origin, where, 0, "wrong dimensions: the header says height " + std::to_string(height) + ", the file has " +
                                std::to_string(rows) + " rows");
   }
@@ -106,7 +115,7 @@ OccupancyGrid parse_movingai_map(const std::string& text, const std::string& ori
   grid.cell_size = cell_size;
   grid.free.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
   for (int r = 0; r < height; ++r) {
-    const Line& line = lines[4 + static_cast<std::size_t>(r)];
+    const Line& line = lines[header + static_cast<std::size_t>(r)];
     if (line.text.size() != static_cast<std::size_t>(width))
       fail(origin, line.number, 0, "wrong dimensions: row " + std::to_string(r + 1) + " has " +
                                        std::to_string(line.text.size()) + " characters, the header says width " +

@@ -66,6 +66,26 @@ TEST(MovingAiMap, ReadMapDispatchesByExtensionAndContent) {
   EXPECT_DOUBLE_EQ(io::read_map(dir.write("swapped.map", swapped), cells(0.5)).environment.area(), 1.5);
 }
 
+// Maps written by hand for MAPF solvers (pibt2's warehouse.map, say) leave out the "type"
+// line: the header is then "height", "width" (either order), "map".
+TEST(MovingAiMap, TheTypeLineMayBeLeftOut) {
+  const io::OccupancyGrid g = io::parse_movingai_map("height 2\nwidth 3\nmap\n.@.\n...", "w.map", 1.0);
+  EXPECT_EQ(g.width, 3);
+  EXPECT_EQ(g.height, 2);
+  EXPECT_FALSE(g.is_free(1, 1));
+  EXPECT_TRUE(g.is_free(1, 0));
+  const io::OccupancyGrid swapped = io::parse_movingai_map("width 3\nheight 2\nmap\n.@.\n...\n", "w.map", 1.0);
+  EXPECT_EQ(swapped.free, g.free);
+  // The rows are still counted and measured from the right line.
+  const std::string short_row = error_of([] { io::parse_movingai_map("height 2\nwidth 3\nmap\n...\n..\n", "w.map", 1.0); });
+  EXPECT_EQ(short_row.rfind("w.map:5:", 0), 0u) << short_row;
+  const std::string no_map = error_of([] { io::parse_movingai_map("height 1\nwidth 1\n.\n", "w.map", 1.0); });
+  EXPECT_EQ(no_map.rfind("w.map:3:", 0), 0u) << no_map;
+  EXPECT_NE(no_map.find("expected 'map'"), std::string::npos) << no_map;
+  const std::string cut = error_of([] { io::parse_movingai_map("height 1\nwidth 1\n", "w.map", 1.0); });
+  EXPECT_NE(cut.find("the file ends first"), std::string::npos) << cut;
+}
+
 struct BadMovingAi {
   const char* label;
   std::string text;

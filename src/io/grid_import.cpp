@@ -63,25 +63,31 @@ std::string square_metres(double v) {
 
 }  // namespace
 
+double default_simplify(double cell_size, double robot_radius) {
+  const double usual = robot_radius > 0.0 ? std::min(0.05, robot_radius / 2.0) : 0.05;
+  return robot_radius > 0.0 && cell_size > usual && cell_size < robot_radius ? cell_size : usual;
+}
+
 GridImport import_grid(const OccupancyGrid& grid, const GridImportOptions& options) {
   if (grid.width <= 0 || grid.height <= 0 ||
       grid.free.size() != static_cast<std::size_t>(grid.width) * static_cast<std::size_t>(grid.height))
     throw GeometryError("the grid is empty or its cells do not match its size");
   if (!(grid.cell_size > 0.0) || !std::isfinite(grid.cell_size))
     throw GeometryError("the cell size must be a positive number of metres");
-  if (!(options.simplify >= 0.0) || !std::isfinite(options.simplify))
+  const double simplify = options.simplify ? *options.simplify : default_simplify(grid.cell_size, options.robot_radius);
+  if (!(simplify >= 0.0) || !std::isfinite(simplify))
     throw GeometryError("simplify tolerance must be a non-negative number of metres");
   if (!(options.robot_radius >= 0.0) || !std::isfinite(options.robot_radius))
     throw GeometryError("robot radius must be a non-negative number of metres");
-  if (options.robot_radius > 0.0 && options.simplify >= options.robot_radius)
-    throw GeometryError("simplify tolerance " + metres(options.simplify) + " must be smaller than the robot radius " +
+  if (options.robot_radius > 0.0 && simplify >= options.robot_radius)
+    throw GeometryError("simplify tolerance " + metres(simplify) + " must be smaller than the robot radius " +
                         metres(options.robot_radius));
   GridImport out;
   GridImportReport& r = out.report;
   r.width = grid.width;
   r.height = grid.height;
   r.cell_size = grid.cell_size;
-  r.simplify = options.simplify;
+  r.simplify = simplify;
   r.free_cells = static_cast<std::size_t>(std::count(grid.free.begin(), grid.free.end(), std::uint8_t{1}));
   if (r.free_cells == 0) throw GeometryError("the map has no free cell");
   const GridComponents components = label_components(grid);
@@ -133,7 +139,7 @@ GridImport import_grid(const OccupancyGrid& grid, const GridImportOptions& optio
   r.holes_traced = traced.holes.size();
   r.vertices_traced = vertex_count(traced);
   r.faces_traced = r.vertices_traced;  // a closed ring has as many edges as vertices
-  const InsideSimplification simplified = simplify_inside(traced, options.simplify / grid.cell_size,
+  const InsideSimplification simplified = simplify_inside(traced, simplify / grid.cell_size,
                                                           [&](const Vec2& v) { return grid.to_world(v); });
   r.pieces_dropped = simplified.pieces_dropped;
   r.dropped_area = simplified.dropped_area;
@@ -144,7 +150,7 @@ GridImport import_grid(const OccupancyGrid& grid, const GridImportOptions& optio
     const ReachableRegion reach = reachable_region(out.polygon, options.robot_radius, options.containing);
     if (reach.components == 0)
       throw GeometryError("no disk of radius " + metres(options.robot_radius) +
-                          " fits in the chosen component once simplified (tolerance " + metres(options.simplify) +
+                          " fits in the chosen component once simplified (tolerance " + metres(simplify) +
                           "): use a smaller --simplify");
     r.reachable_components = reach.components;
     r.unreachable_area = reach.dropped_area;

@@ -14,9 +14,17 @@ struct GridImportOptions {
   // A world point (metres) in the wanted component; default: the largest component (by
   // area) that the robot fits in.
   std::optional<Vec2> containing;
-  double simplify = 0.05;      // metres: tolerance of the one-sided simplification; 0: exact cells
+  // Metres: tolerance of the one-sided simplification and of the straight walls; 0: exact
+  // cells; none: default_simplify(the grid's cell size, robot_radius).
+  std::optional<double> simplify;
   double robot_radius = 0.3;   // metres: components no disk of this radius fits in are specks; 0: none
 };
+
+// The default tolerance: 0.05 m, or half the robot radius if that is smaller; but one cell
+// when the cells are larger than that and smaller than the radius (a staircase of steps one
+// cell long is straightened only by a tolerance of about a cell, and every passage it may
+// close, narrower than twice the tolerance, is narrower than the robot). Metres.
+double default_simplify(double cell_size, double robot_radius);
 
 struct GridImportReport {
   int width = 0, height = 0;    // cells

@@ -17,13 +17,15 @@ MapReadOptions map_read_options(const GridMapSettings& settings, double radius) 
       fail(GridSetting::kCellSize, "must be a positive number of metres, got " + format_double(*settings.cell_size));
     options.cell_size = settings.cell_size;
   }
-  const double simplify = settings.simplify ? *settings.simplify : std::min(GridImportOptions{}.simplify, radius / 2.0);
-  if (!(simplify >= 0.0) || !std::isfinite(simplify))
-    fail(GridSetting::kSimplify, "must be a non-negative number of metres, got " + format_double(simplify));
-  if (simplify >= radius)
-    fail(GridSetting::kSimplify, "must be smaller than the robot radius (" + format_double(radius) +
-                                            " m), got " + format_double(simplify));
-  options.grid.simplify = simplify;
+  if (settings.simplify) {  // else the default for the grid's cells (io::default_simplify)
+    const double simplify = *settings.simplify;
+    if (!(simplify >= 0.0) || !std::isfinite(simplify))
+      fail(GridSetting::kSimplify, "must be a non-negative number of metres, got " + format_double(simplify));
+    if (simplify >= radius)
+      fail(GridSetting::kSimplify, "must be smaller than the robot radius (" + format_double(radius) +
+                                              " m), got " + format_double(simplify));
+    options.grid.simplify = simplify;
+  }
   options.grid.robot_radius = radius;
   const std::string prefix = "containing:";
   if (settings.component.rfind(prefix, 0) == 0) {

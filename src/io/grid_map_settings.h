@@ -13,7 +13,7 @@ namespace surecover::io {
 
 struct GridMapSettings {
   std::optional<double> cell_size;     // metres per Moving AI cell (required for .map files)
-  std::optional<double> simplify;      // metres; default min(0.05, robot radius / 2)
+  std::optional<double> simplify;      // metres; default io::default_simplify (grid_import.h)
   std::string component = "largest";   // "largest" or "containing:X,Y" (metres)
 };
 

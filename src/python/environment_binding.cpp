@@ -131,7 +131,7 @@ YAML (with its PGM or PNG image) or a Moving AI .map, chosen by extension and co
 
 Grid maps become W with these settings (polygon formats ignore them):
   cell_size: metres per cell of a Moving AI map (required for .map files)
-  simplify:  tolerance in metres (default min(0.05, radius / 2)); only free space is removed
+  simplify:  tolerance in metres (default min(0.05, radius / 2), or one cell when cells are larger than that and smaller than the radius); only free space is removed
   component: "largest" (the largest free component the robot fits in) or "containing:X,Y"
   radius:    the robot radius in metres the component must fit
 

@@ -381,6 +381,42 @@ TEST(GridImport, ADiagonalWallIsStraightenedIntoOneFace) {
   EXPECT_GE(area(r.polygon), area(exact.polygon) - cell * 21 * cell * std::sqrt(2.0));
 }
 
+// The default tolerance is 0.05 m (or half the radius), except for cells larger than that
+// and smaller than the radius: one cell, which is what straightens their staircases.
+TEST(GridImport, TheDefaultToleranceIsOneCellWhereCellsAreSmallerThanTheRobot) {
+  EXPECT_DOUBLE_EQ(io::default_simplify(0.05, 0.3), 0.05);  // a ROS map
+  EXPECT_DOUBLE_EQ(io::default_simplify(0.025, 0.3), 0.05);
+  EXPECT_DOUBLE_EQ(io::default_simplify(0.1, 0.3), 0.1);
+  EXPECT_DOUBLE_EQ(io::default_simplify(0.25, 0.3), 0.25);
+  EXPECT_DOUBLE_EQ(io::default_simplify(0.3, 0.3), 0.05);  // not below the radius: as before
+  EXPECT_DOUBLE_EQ(io::default_simplify(0.5, 0.3), 0.05);  // Moving AI cells of 0.5 m
+  EXPECT_DOUBLE_EQ(io::default_simplify(0.03, 0.08), 0.04);
+  EXPECT_DOUBLE_EQ(io::default_simplify(0.05, 0.08), 0.05);
+  EXPECT_DOUBLE_EQ(io::default_simplify(0.07, 0.08), 0.07);
+  EXPECT_DOUBLE_EQ(io::default_simplify(0.25, 0.0), 0.05);  // no robot: no cell rule
+
+  // The same diagonal room at cells of 0.2 m for a robot of 0.3 m: by default one face for
+  // the diagonal; with 0.05 m (the old default) the staircase stays.
+  std::vector<std::string> art;
+  const int n = 30;
+  for (int r = 0; r < n; ++r) {
+    std::string row(n, '.');
+    for (int c = 0; c < n; ++c)
+      if (r == 0 || c == 0 || r == n - 1 || c == n - 1 || c + r < 21) row[c] = '#';
+    art.push_back(row);
+  }
+  const double cell = 0.2;
+  const auto g = grid_from_art(art, cell);
+  io::GridImportOptions by_default;
+  by_default.robot_radius = 0.3;
+  const io::GridImport r = io::import_grid(g, by_default);
+  const io::GridImport old = io::import_grid(g, options(0.05, 0.3));
+  EXPECT_DOUBLE_EQ(r.report.simplify, cell);
+  expect_sound_import(g, r, "default tolerance");
+  EXPECT_GT(old.report.faces, 30u);
+  EXPECT_LT(r.report.faces, old.report.faces / 3);
+}
+
 TEST(OccupancyGrid, PlacementRoundTripsAndFindsCells) {
   io::OccupancyGrid g;
   g.width = 4;

@@ -1,9 +1,9 @@
 # Purpose: GitHub Actions workflow that runs, every night (and on demand), the paper batch
 # twice, with the default planner (configs/paper.yaml) and with the paper's own graph and
-# router (configs/paper-reference.yaml, the fidelity runs), and the real maps' batch
-# (configs/real-maps.yaml). It keeps the result directories and index.html as artifacts,
-# compares each with its committed baseline (reports/baselines/summary.csv,
-# paper-reference.csv, real-maps.csv) and publishes the comparisons as the job summary. The
+# router (configs/paper-reference.yaml, the fidelity runs), the real maps' batch
+# (configs/real-maps.yaml) and the held-out maps' (configs/held-out.yaml). It keeps the
+# result directories and index.html as artifacts, compares each with its committed baseline
+# (reports/baselines/summary.csv, paper-reference.csv, real-maps.csv, held-out.csv) and publishes the comparisons as the job summary. The
 # job fails when a default run lost more coverage than the tolerance or its plan grew by
 # more than 10 %, or when a fidelity run lost any coverage (beyond 1e-6: the paper's plans
 # must not drift). Copy to .github/workflows/ to use it.
@@ -29,6 +29,9 @@ jobs:
       - name: real maps batch
         if: always()
         run: build/surecover batch configs/real-maps.yaml --out out/real-maps
+      - name: held-out maps batch
+        if: always()
+        run: build/surecover batch configs/held-out.yaml --out out/held-out
       - uses: actions/upload-artifact@v4
         if: always()
         with:
@@ -49,6 +52,11 @@ jobs:
         with:
           name: real-maps-results
           path: out/real-maps
+      - uses: actions/upload-artifact@v4
+        if: always()
+        with:
+          name: held-out-results
+          path: out/held-out
       - name: compare with the baseline
         if: always()
         run: build/surecover diff reports/baselines/summary.csv out/paper --markdown out/diff.md --html out/diff.html --length-tolerance 0.1; status=$?; cat out/diff.md >> "$GITHUB_STEP_SUMMARY"; exit $status
@@ -76,3 +84,12 @@ jobs:
         with:
           name: real-maps-diff
           path: out/diff-real-maps.html
+      - name: compare the held-out maps with their baseline
+        if: always()
+        run: build/surecover diff reports/baselines/held-out.csv out/held-out --markdown out/diff-held-out.md --html out/diff-held-out.html --length-tolerance 0.1; status=$?; cat out/diff-held-out.md >> "$GITHUB_STEP_SUMMARY"; exit $status
+        shell: bash {0}
+      - uses: actions/upload-artifact@v4
+        if: always()
+        with:
+          name: held-out-diff
+          path: out/diff-held-out.html

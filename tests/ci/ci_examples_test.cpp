@@ -100,10 +100,17 @@ TEST(CiExamples, NightlyWorkflowRunsThePaperBatchAndDiffsAgainstTheBaseline) {
                           "--html out/diff-real-maps.html --length-tolerance 0.1;"),
             std::string::npos);
   EXPECT_NE(std::find(artifacts.begin(), artifacts.end(), "out/real-maps"), artifacts.end());
+  // The held-out maps, against theirs.
+  EXPECT_NE(commands.find("build/surecover batch configs/held-out.yaml --out out/held-out"), std::string::npos);
+  EXPECT_NE(commands.find("build/surecover diff reports/baselines/held-out.csv out/held-out --markdown out/diff-held-out.md "
+                          "--html out/diff-held-out.html --length-tolerance 0.1;"),
+            std::string::npos);
+  EXPECT_NE(std::find(artifacts.begin(), artifacts.end(), "out/held-out"), artifacts.end());
   EXPECT_TRUE(fs::exists(testing::repo_path("ci/setup")));
   EXPECT_TRUE(fs::exists(testing::repo_path("configs/paper.yaml")));
   EXPECT_TRUE(fs::exists(testing::repo_path("configs/paper-reference.yaml")));
   EXPECT_TRUE(fs::exists(testing::repo_path("configs/real-maps.yaml")));
+  EXPECT_TRUE(fs::exists(testing::repo_path("configs/held-out.yaml")));
   // Each committed baseline reads, compares equal to itself, and was made by the planner its
   // config names (the graph and route columns of every run).
   const struct {
@@ -113,7 +120,8 @@ TEST(CiExamples, NightlyWorkflowRunsThePaperBatchAndDiffsAgainstTheBaseline) {
     std::size_t runs;
   } baselines[] = {{"reports/baselines/summary.csv", "adaptive", "tour", 36},
                    {"reports/baselines/paper-reference.csv", "paper", "paper", 36},
-                   {"reports/baselines/real-maps.csv", "adaptive", "tour", 24}};
+                   {"reports/baselines/real-maps.csv", "adaptive", "tour", 24},
+                   {"reports/baselines/held-out.csv", "adaptive", "tour", 10}};
   for (const auto& b : baselines) {
     SCOPED_TRACE(b.file);
     const std::string baseline = testing::repo_path(b.file);

@@ -52,13 +52,18 @@ inline std::string test_name_of(const std::string& file) {
 // The options a map is imported and planned with. The robot is the default 0.3 m disk,
 // except in the TurtleBot3 sandbox, built for TurtleBot3 (a Burger is 0.105 m in radius):
 // with 0.3 m its gaps between pillars leave the planner no step at 1 degree. Moving AI
-// cells are sized so that corridors are wider than the robot's 0.6 m: 0.5 m for 4-cell
-// corridors, 0.65 m for the 1-cell doors of room-32-32-4.
+// cells are sized as configs/real-maps.yaml and configs/held-out.yaml size them, so that
+// gaps are wider than the robot's 0.6 m: 0.5 m for 4-cell corridors, 0.65 m where one cell
+// must let the robot through (the doors of room-32-32-4, the warehouse's gap between shelf
+// halves, the random maps' gaps), 0.25 m for the 84-cell cave lak307d.
 inline io::MapReadOptions real_map_options(const std::string& file) {
   io::MapReadOptions o;
   const std::string stem = std::filesystem::path(file).stem().string();
   if (stem == "tb3_sandbox") o.grid.robot_radius = 0.1;
-  if (std::filesystem::path(file).extension() == ".map") o.cell_size = stem.find("room-32-32-4") != std::string::npos ? 0.65 : 0.5;
+  if (std::filesystem::path(file).extension() == ".map") {
+    const auto named = [&](const char* part) { return stem.find(part) != std::string::npos; };
+    o.cell_size = named("room-32-32-4") || named("warehouse") || named("random-") ? 0.65 : named("lak307d") ? 0.25 : 0.5;
+  }
   return o;
 }
 

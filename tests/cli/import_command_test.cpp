@@ -94,6 +94,25 @@ TEST(ImportCommand, PolygonFormatsAreConverted) {
   EXPECT_DOUBLE_EQ(io::read_map(dir / "hall.wkt").environment.area(), 24.0);
 }
 
+// The tolerance used is printed: one cell by default for cells between 0.05 m and the
+// robot radius (a cave's staircases at 0.25 m become straight walls), 0.05 m for cells as
+// large as the radius or larger, and what --simplify says.
+TEST(ImportCommand, TheDefaultToleranceFollowsTheCells) {
+  TempDir dir;
+  const std::string cave = real_map("movingai/mapfir_lak307d.map");
+  const Outcome fine = run({"import", cave, "-o", (dir / "a.wkt").string(), "--cell-size", "0.25"}, dir);
+  ASSERT_EQ(fine.exit_code, 0) << fine.err;
+  EXPECT_TRUE(contains(fine.out, "(tolerance 0.25 m, free area only removed)")) << fine.out;
+  EXPECT_TRUE(contains(fine.out, "164 faces")) << fine.out;  // 288 traced
+  const Outcome kept = run({"import", cave, "-o", (dir / "b.wkt").string(), "--cell-size", "0.25", "--simplify", "0.05"}, dir);
+  ASSERT_EQ(kept.exit_code, 0) << kept.err;
+  EXPECT_TRUE(contains(kept.out, "(tolerance 0.05 m, free area only removed)")) << kept.out;
+  EXPECT_TRUE(contains(kept.out, "288 faces")) << kept.out;
+  const Outcome coarse = run({"import", cave, "-o", (dir / "c.wkt").string(), "--cell-size", "0.5"}, dir);
+  ASSERT_EQ(coarse.exit_code, 0) << coarse.err;
+  EXPECT_TRUE(contains(coarse.out, "(tolerance 0.05 m, free area only removed)")) << coarse.out;
+}
+
 TEST(ImportCommand, BadInputExitsTwoWithOneLine) {
   TempDir dir;
   const fs::path room = dir.write("room.map", kRoomMap);

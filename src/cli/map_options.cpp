@@ -9,8 +9,8 @@ void add_map_options(CLI::App* cmd, io::GridMapSettings& settings) {
   cmd->add_option("--cell-size", settings.cell_size, "Metres per cell of a Moving AI map (required for .map files)");
   cmd->add_option("--simplify", settings.simplify,
                   "Grid maps: simplification tolerance in metres (default 0.05, or half the robot radius if "
-                  "smaller, or one cell when cells are larger than that and smaller than the radius); free area is only ever removed, within this distance of the cell boundary (0: exact "
-                  "cell edges)");
+                  "smaller, or one cell when cells are larger than that and smaller than the radius); free "
+                  "area is only ever removed, within this distance of the cell boundary (0: exact cell edges)");
   cmd->add_option("--component", settings.component,
                   "Grid maps: free component to keep: largest (the largest the robot fits in) or containing:X,Y "
                   "(metres)")

@@ -1,7 +1,8 @@
 # Held-out real maps: five public Moving AI maps (sources and licences in
 # maps/real/SOURCES.md) added after the planner's mechanisms and defaults were chosen on
 # real-maps.yaml and the paper's maps, to see whether its results carry over to maps
-# nobody tuned it on (docs/PLANNER.md, "Held-out real maps"). Paths are relative to this
+# nobody tuned it on (docs/PLANNER.md, "Held-out real maps"; lak307d prompted the import's
+# default tolerance of one cell, maps/README.md). Paths are relative to this
 # file. Planned at the two error bounds of issue 13's targets, from the planner's own start.
 #
 # Cells (Moving AI maps carry no scale): wide enough for the 0.6 m robot to pass every gap

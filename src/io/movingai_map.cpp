@@ -43,10 +43,15 @@ std::string_view trim(std::string_view s) {
   throw InputError(located_message(origin, line, column, "", message));
 }
 
+// True when the trimmed line `t` is "KEY VALUE" (KEY, then a space or tab).
+bool has_key(std::string_view t, std::string_view key) {
+  return t.substr(0, key.size()) == key && t.size() > key.size() && (t[key.size()] == ' ' || t[key.size()] == '\t');
+}
+
 // "KEY VALUE" -> VALUE; throws naming what was expected.
 std::string_view value_of(const std::string& origin, const Line& line, std::string_view key) {
   const std::string_view t = trim(line.text);
-  if (t.substr(0, key.size()) != key || t.size() == key.size() || (t[key.size()] != ' ' && t[key.size()] != '\t'))
+  if (!has_key(t, key))
     fail(origin, line.number, 0, "bad Moving AI header: expected '" + std::string(key) + " ...', got '" + std::string(t) + "'");
   return trim(t.substr(key.size()));
 }
@@ -67,7 +72,7 @@ bool looks_like_movingai_map(const std::string& text) {
   for (const Line& line : split_lines(text)) {
     const std::string_view t = trim(line.text);
     if (t.empty()) continue;
-    return t.substr(0, 5) == "type " || t.substr(0, 5) == "type\t";
+    return has_key(t, "type");
   }
   return false;
 }
@@ -78,11 +83,8 @@ OccupancyGrid parse_movingai_map(const std::string& text, const std::string& ori
   const std::vector<Line> lines = split_lines(text);
   // The "type" line may be missing (maps written by hand for MAPF solvers omit it): the
   // header is then "height", "width", "map".
-  const auto is_key = [](std::string_view t, std::string_view key) {
-    return t.substr(0, key.size()) == key && t.size() > key.size() && (t[key.size()] == ' ' || t[key.size()] == '\t');
-  };
   const std::string_view first = lines.empty() ? std::string_view{} : trim(lines[0].text);
-  const std::size_t sizes = is_key(first, "height") || is_key(first, "width") ? 0 : 1;  // index of the first size line
+  const std::size_t sizes = has_key(first, "height") || has_key(first, "width") ? 0 : 1;  // index of the first size line
   const std::size_t header = sizes + 3;                                                  // lines before the rows
   if (lines.size() < header) {
     fail(origin, static_cast<int>(lines.size()) + (lines.empty() ? 1 : 0), 0,
@@ -90,7 +92,7 @@ OccupancyGrid parse_movingai_map(const std::string& text, const std::string& ori
   }
   if (sizes == 1) value_of(origin, lines[0], "type");
   int height = 0, width = 0;
-  if (trim(lines[sizes].text).substr(0, 5) == "width") {
+  if (has_key(trim(lines[sizes].text), "width")) {
     width = side_of(origin, lines[sizes], "width");
     height = side_of(origin, lines[sizes + 1], "height");
   } else {

@@ -350,10 +350,9 @@ TEST(GridImport, OneCellSpursGiveAValidPolygon) {
   }
 }
 
-// A wall at 45 degrees is a staircase of 0.05 m faces when traced; straightened with a
-// tolerance of one cell it is one face of its full length (about 1.4 m), and the free area
-// given up is at most a band one cell wide along it.
-TEST(GridImport, ADiagonalWallIsStraightenedIntoOneFace) {
+// A 30 x 30 cell room walled all round whose lower-left part is cut off by a wall at 45
+// degrees (cells with column + row < 21 are obstacles): one free component below the diagonal.
+std::vector<std::string> diagonal_room_art() {
   std::vector<std::string> art;
   const int n = 30;
   for (int r = 0; r < n; ++r) {
@@ -362,6 +361,14 @@ TEST(GridImport, ADiagonalWallIsStraightenedIntoOneFace) {
       if (r == 0 || c == 0 || r == n - 1 || c == n - 1 || c + r < 21) row[c] = '#';
     art.push_back(row);
   }
+  return art;
+}
+
+// A wall at 45 degrees is a staircase of 0.05 m faces when traced; straightened with a
+// tolerance of one cell it is one face of its full length (about 1.4 m), and the free area
+// given up is at most a band one cell wide along it.
+TEST(GridImport, ADiagonalWallIsStraightenedIntoOneFace) {
+  const std::vector<std::string> art = diagonal_room_art();
   const double cell = 0.05;
   const auto g = grid_from_art(art, cell);  // one free component: the room below the diagonal
   // No robot radius: no reachable-region cut, whose arcs at the room's corners would add faces.
@@ -397,14 +404,7 @@ TEST(GridImport, TheDefaultToleranceIsOneCellWhereCellsAreSmallerThanTheRobot) {
 
   // The same diagonal room at cells of 0.2 m for a robot of 0.3 m: by default one face for
   // the diagonal; with 0.05 m (the old default) the staircase stays.
-  std::vector<std::string> art;
-  const int n = 30;
-  for (int r = 0; r < n; ++r) {
-    std::string row(n, '.');
-    for (int c = 0; c < n; ++c)
-      if (r == 0 || c == 0 || r == n - 1 || c == n - 1 || c + r < 21) row[c] = '#';
-    art.push_back(row);
-  }
+  const std::vector<std::string> art = diagonal_room_art();
   const double cell = 0.2;
   const auto g = grid_from_art(art, cell);
   io::GridImportOptions by_default;

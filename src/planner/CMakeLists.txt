@@ -40,6 +40,7 @@ surecover_library(surecover_planner
     plan/coverage_candidates.cpp
     plan/component_chain.cpp
     plan/euler_path.cpp
+    plan/prefix_search.cpp
     plan/component_walker.cpp
     plan/route_tour.cpp
     plan/lemon_graphs.cpp

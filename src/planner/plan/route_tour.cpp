@@ -8,6 +8,7 @@
 #include "planner/plan/component_walker.h"
 #include "planner/plan/coverage_candidates.h"
 #include "planner/plan/coverage_curve.h"
+#include "planner/plan/prefix_search.h"
 #include "planner/plan/reverse_delete.h"
 #include "planner/plan/route_graph.h"
 #include "planner/plan/scan_ahead.h"
@@ -18,6 +19,7 @@
 #include <memory>
 #include <numbers>
 #include <numeric>
+#include <optional>
 #include <queue>
 #include <stdexcept>
 
@@ -289,8 +291,8 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
   }
 
   // A length budget: the longest prefix of the chosen edges (in the order they were chosen:
-  // most useful first) whose walk fits, then the walk cut where the nominal length reaches
-  // the budget.
+  // most useful first) whose walk fits (plan/prefix_search.h: each trial is a walk), then
+  // the walk cut where the nominal length reaches the budget.
   const auto nominal_lengths = [&](const Route& r) {
     std::vector<double> headings;
     if (start.first_step) headings.push_back(start.first_step->u);
@@ -301,16 +303,19 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
     return nominal_step_lengths(in.map.rays(), start.state ? start.state->p : middle_state(s, in.map.cspace()), headings);
   };
   const auto total = [](const std::vector<double>& l) { return std::accumulate(l.begin(), l.end(), 0.0); };
-  if (settings.max_length && total(nominal_lengths(walked)) > *settings.max_length) {
-    std::size_t lo = 0, hi = chosen.size();  // the walk of the first lo edges fits
-    while (lo < hi) {
-      const std::size_t mid = (lo + hi + 1) / 2;
-      const Route trial = walk_chain({chosen.begin(), chosen.begin() + static_cast<std::ptrdiff_t>(mid)});
-      if (total(nominal_lengths(trial)) <= *settings.max_length) lo = mid;
-      else hi = mid - 1;
-    }
-    chosen.resize(lo);
-    walked = walk_chain(chosen);
+  if (const double full = settings.max_length ? total(nominal_lengths(walked)) : 0.0;
+      settings.max_length && full > *settings.max_length) {
+    const double metres = *settings.max_length;
+    std::size_t fit_edges = 0;  // the longest prefix walked that fits, and its walk
+    std::optional<Route> fit_walk;
+    const std::size_t fit = longest_fitting_prefix(chosen.size(), full, metres, [&](std::size_t k) {
+      Route trial = walk_chain({chosen.begin(), chosen.begin() + static_cast<std::ptrdiff_t>(k)});
+      const double length = total(nominal_lengths(trial));
+      if (length <= metres && k > fit_edges) fit_edges = k, fit_walk = std::move(trial);
+      return length;
+    });
+    chosen.resize(fit);
+    walked = fit > 0 ? std::move(*fit_walk) : walk_chain(chosen);
     const std::vector<double> lengths = nominal_lengths(walked);
     const std::size_t offset = start.first_step ? 1 : 0;  // the first step is always taken
     double driven = 0.0;

@@ -142,10 +142,17 @@ TEST(TourRouter, ALargerToleranceGivesUpAtMostThatMuchCoverage) {
 
 TEST(TourRouter, BudgetsAreKept) {
   const Environment env = load("maps/small/room_with_hole.yaml");
-  const PlanResult full = plan_coverage(env, options_at(1.5, RouterKind::kTour));
+  // The budgets act on the route: a graph of a quarter of the default edges (1,643 nodes,
+  // 266 thousand edges, 1,913 steps unbudgeted) plans five times as fast.
+  const auto options = [] {
+    PlannerOptions o = options_at(1.5, RouterKind::kTour);
+    o.graph.adaptive.max_edges = 150000;
+    return o;
+  };
+  const PlanResult full = plan_coverage(env, options());
   double previous = 0.0;
   for (const double fraction : {0.1, 0.3, 0.6}) {
-    PlannerOptions o = options_at(1.5, RouterKind::kTour);
+    PlannerOptions o = options();
     o.route.max_length = fraction * full.plan_length;
     const PlanResult r = plan_coverage(env, o);
     EXPECT_LE(r.plan_length, *o.route.max_length) << fraction;  // exactly: never over
@@ -153,7 +160,7 @@ TEST(TourRouter, BudgetsAreKept) {
     EXPECT_GE(r.coverage_ratio, previous - 0.01) << fraction;  // more metres, about as much or more coverage
     previous = r.coverage_ratio;
   }
-  PlannerOptions o = options_at(1.5, RouterKind::kTour);
+  PlannerOptions o = options();
   o.route.coverage_target = 0.5 * full.coverage_ratio;
   const PlanResult target = plan_coverage(env, o);
   // The target is met on the coverage grid's estimate, within a grid's rounding of the exact ratio.

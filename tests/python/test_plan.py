@@ -42,8 +42,8 @@ def square_plan():
      {"layers": [(1, 0.5), (0.5, 0.25)]}),
     ("maps/simple.yaml", "3", [], {}),  # the map's own start
     ("maps/small/l_shape.yaml", "2", ["--graph", "paper", "--route", "paper"], {"graph": "paper", "route": "paper"}),
-    ("maps/small/square.yaml", "1.5", ["--node-budget", "2", "--max-length", "150"], {"node_budget": 2, "max_length": 150}),
-    ("maps/small/l_shape.yaml", "2", ["--max-edges", "10000"], {"max_edges": 10000}),
+    ("maps/small/l_shape.yaml", "2", ["--max-edges", "10000", "--node-budget", "2", "--max-length", "200"],
+     {"max_edges": 10000, "node_budget": 2, "max_length": 200}),
     ("maps/real/ros/navtut_lse_arena/lse_arena.yaml", "2", ["--simplify", "0.05"], {}),
 ])
 def test_same_plan_as_the_command(tmp_path, map_path, theta, command_args, keywords):

@@ -508,6 +508,74 @@ TEST(StepRegion, BandExtentHoldsEveryRowOfTheBand) {
   }
 }
 
+// Random steps, degenerate ones among them: known states (p == q), axes exactly
+// horizontal or vertical, a landing on the source's line, long thin steps.
+std::vector<StepRegion> random_steps(unsigned seed, int count) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> v(0.0, 5.0), j(-0.2, 0.2);
+  std::vector<StepRegion> steps;
+  for (int k = 0; k < count; ++k) {
+    Vec2 p(v(rng), v(rng)), p2(v(rng), v(rng));
+    Vec2 dq(j(rng), j(rng)), dq2(j(rng), j(rng));
+    switch (k % 6) {
+      case 1: dq = Vec2(0, 0); break;                         // a known state
+      case 2: p2.y() = p.y(), dq = Vec2(0.1, 0), dq2 = Vec2(0.1, 0); break;  // horizontal
+      case 3: p2.x() = p.x(), dq = Vec2(0, 0.1), dq2 = Vec2(0, 0.1); break;  // vertical
+      case 4: p2 = p + 12.0 * Vec2(1.0, 0.03), dq2 = dq; break;           // long and thin
+      default: break;
+    }
+    steps.push_back({p, p + dq, p2, p2 + dq2, kRho});
+  }
+  return steps;
+}
+
+TEST(StepRegion, RowsOfRandomStepsAgreeWithPointQueries) {
+  // Away from the boundary by more than rounding: a row's interval holds exactly the
+  // points of the line in all four stadia (rows that cross both long sides of a stadium
+  // skip its end disks; the short sides are never used).
+  int checked = 0;
+  for (const StepRegion& r : random_steps(17, 240)) {
+    const auto [lo, hi] = r.bounds();
+    for (double y = lo.y() - 0.05; y < hi.y() + 0.05; y += 0.031) {
+      const auto row = r.row(y);
+      for (double x = lo.x() - 0.05; x < hi.x() + 0.05; x += 0.029) {
+        if (row && (std::abs(x - row->first) < 1e-9 || std::abs(x - row->second) < 1e-9)) continue;
+        const bool in_row = row && x >= row->first && x <= row->second;
+        ASSERT_EQ(in_row, r.contains({x, y})) << x << ", " << y;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 100000);
+}
+
+TEST(StepRegion, HalvesGiveTheRowAndTheBandExtentToTheBit) {
+  std::mt19937 rng(19);
+  std::uniform_real_distribution<double> v(-0.5, 5.5), band(0.0, 0.8);
+  for (const StepRegion& r : random_steps(23, 240)) {
+    for (int i = 0; i < 40; ++i) {
+      const double y = v(rng);
+      const auto row = r.row(y), wide = r.row_superset(y);
+      ASSERT_EQ(row.has_value(), wide && r.refine_row(y, *wide).has_value());
+      if (!row) continue;
+      const auto refined = r.refine_row(y, *wide);
+      EXPECT_EQ(row->first, refined->first);
+      EXPECT_EQ(row->second, refined->second);
+      EXPECT_LE(wide->first, row->first);
+      EXPECT_GE(wide->second, row->second);
+      const double y1 = y + band(rng);
+      const auto extent = r.band_extent(y, y1), wide_extent = r.band_extent_superset(y, y1);
+      ASSERT_TRUE(extent && wide_extent);  // the band holds a row of the region
+      const auto refined_extent = r.refine_band_extent(y, y1, *wide_extent);
+      ASSERT_TRUE(refined_extent);
+      EXPECT_EQ(extent->first, refined_extent->first);
+      EXPECT_EQ(extent->second, refined_extent->second);
+      EXPECT_LE(wide_extent->first, extent->first);
+      EXPECT_GE(wide_extent->second, extent->second);
+    }
+  }
+}
+
 TEST(Envelope, ReachIsRhoTimesOnePlusCosecant) {
   EXPECT_NEAR(envelope_reach(0.3, 1 * kDeg), 0.3 * (1 + 1 / std::sin(1 * kDeg)), 1e-12);
   EXPECT_GT(envelope_reach(0.3, 1 * kDeg), 0.3 * (1 + 1 / std::tan(1 * kDeg)));

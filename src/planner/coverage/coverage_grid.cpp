@@ -162,10 +162,15 @@ void CoverageGrid::for_each_row(const StepRegion& region, bool skip_covered, Row
   const bool box_has_columns = columns(lo.x() - spacing_, hi.x() + spacing_, b0, b1);
   // Does the region's extent over rows [r, last] fall on full chunks only (by `full`)?
   // Leaves that extent's columns in [e0, e1] when it does not.
+  // The superset from two of the four axes first: when it holds no sample, or only full
+  // chunks, so does the extent, at half the cost.
   const auto extent_full = [&](long r, long last, long& e0, long& e1, const auto& full) {
-    const auto extent = region.band_extent(origin_.y() + (static_cast<double>(r) + 0.5) * spacing_,
-                                           origin_.y() + (static_cast<double>(last) + 0.5) * spacing_);
+    const double y_lo = origin_.y() + (static_cast<double>(r) + 0.5) * spacing_;
+    const double y_hi = origin_.y() + (static_cast<double>(last) + 0.5) * spacing_;
+    const auto wide = region.band_extent_superset(y_lo, y_hi);
     // one more column on each side against rounding
+    if (!wide || !columns(wide->first - spacing_, wide->second + spacing_, e0, e1) || full(e0, e1)) return true;
+    const auto extent = region.refine_band_extent(y_lo, y_hi, *wide);
     return !extent || !columns(extent->first - spacing_, extent->second + spacing_, e0, e1) || full(e0, e1);
   };
   // Columns that hold the region's samples in the rows of the current band: its band
@@ -200,7 +205,17 @@ void CoverageGrid::for_each_row(const StepRegion& region, bool skip_covered, Row
     // skipping it saves the analytic row interval.
     if (skip_covered && box_has_columns && row_covered(r, w0, w1)) continue;
     const double y = origin_.y() + (static_cast<double>(r) + 0.5) * spacing_;
-    const auto span = region.row(y);
+    std::optional<std::pair<double, double>> span;
+    if (skip_covered) {
+      // The row's superset from two of the four stadia first: when its samples are all
+      // covered, so are the row's, at half the cost (most rows that get this far).
+      const auto wide = region.row_superset(y);
+      long s0 = 0, s1 = 0;
+      if (!wide || !columns(wide->first, wide->second, s0, s1) || row_covered(r, s0, s1)) continue;
+      span = region.refine_row(y, *wide);
+    } else {
+      span = region.row(y);
+    }
     if (!span) continue;
     long c0 = 0, c1 = 0;
     if (!columns(span->first, span->second, c0, c1)) continue;

@@ -10,13 +10,14 @@ StadiumRows::StadiumRows(const Vec2& a, const Vec2& b, double r)
     : a_(a), b_(b), r_(r), y_min_(std::min(a.y(), b.y()) - r), y_max_(std::max(a.y(), b.y()) + r) {
   const Vec2 d = b - a;
   const double len = d.norm();
+  // The long sides a +- r n -> b +- r n only: the short sides through a and b are diameters
+  // of the end disks, inside them on every row that meets them. Horizontal sides are left
+  // out too: their end points are on the disks.
   if (len > 0.0) {
     const Vec2 n = left_normal(d) / len;
-    const Vec2 corners[4] = {a - r * n, b - r * n, b + r * n, a + r * n};
-    for (int i = 0; i < 4; ++i) {
-      const Vec2& u = corners[i];
-      const Vec2& v = corners[(i + 1) % 4];
-      if (u.y() == v.y()) continue;  // horizontal: its end points are on the neighbours
+    const Vec2 ends[2][2] = {{a - r * n, b - r * n}, {b + r * n, a + r * n}};
+    for (const auto& [u, v] : ends) {
+      if (u.y() == v.y()) continue;
       side_[sides_++] = {std::min(u.y(), v.y()), std::max(u.y(), v.y()), u, (v.x() - u.x()) / (v.y() - u.y())};
     }
   }
@@ -24,6 +25,13 @@ StadiumRows::StadiumRows(const Vec2& a, const Vec2& b, double r)
 
 std::optional<std::pair<double, double>> StadiumRows::row(double y) const {
   if (y < y_min_ || y > y_max_) return std::nullopt;
+  // A row that meets both long sides meets the stadium's boundary there and nowhere else
+  // (it is convex): the end disks lie between.
+  if (sides_ == 2 && y >= side_[0].y_min && y <= side_[0].y_max && y >= side_[1].y_min && y <= side_[1].y_max) {
+    const double x0 = side_[0].start.x() + (y - side_[0].start.y()) * side_[0].slope;
+    const double x1 = side_[1].start.x() + (y - side_[1].start.y()) * side_[1].slope;
+    return std::pair{std::min(x0, x1), std::max(x0, x1)};
+  }
   double lo = INFINITY;
   double hi = -INFINITY;
   for (const Vec2* c : {&a_, &b_}) {  // the end disks
@@ -69,10 +77,24 @@ bool StepRegion::contains(const Vec2& x) const {
 }
 
 std::optional<std::pair<double, double>> StepRegion::row(double y) const {
-  double lo = -INFINITY;
-  double hi = INFINITY;
-  for (const StadiumRows& s : stadia_) {
-    const auto r = s.row(y);
+  const auto wide = row_superset(y);
+  if (!wide) return std::nullopt;
+  return refine_row(y, *wide);
+}
+
+std::optional<std::pair<double, double>> StepRegion::row_superset(double y) const {
+  return intersect_rows(y, {-INFINITY, INFINITY}, 0, 2);
+}
+
+std::optional<std::pair<double, double>> StepRegion::refine_row(double y, std::pair<double, double> superset) const {
+  return intersect_rows(y, superset, 2, 4);
+}
+
+std::optional<std::pair<double, double>> StepRegion::intersect_rows(double y, std::pair<double, double> interval,
+                                                                    int first, int last) const {
+  auto [lo, hi] = interval;
+  for (int i = first; i < last; ++i) {
+    const auto r = stadia_[i].row(y);
     if (!r) return std::nullopt;
     lo = std::max(lo, r->first);
     hi = std::min(hi, r->second);
@@ -82,9 +104,26 @@ std::optional<std::pair<double, double>> StepRegion::row(double y) const {
 }
 
 std::optional<std::pair<double, double>> StepRegion::band_extent(double y_lo, double y_hi) const {
-  double lo = -INFINITY;
-  double hi = INFINITY;
-  for (const Axis& axis : axes_) {
+  const auto wide = band_extent_superset(y_lo, y_hi);
+  if (!wide) return std::nullopt;
+  return refine_band_extent(y_lo, y_hi, *wide);
+}
+
+std::optional<std::pair<double, double>> StepRegion::band_extent_superset(double y_lo, double y_hi) const {
+  return intersect_extents(y_lo, y_hi, {-INFINITY, INFINITY}, 0, 2);
+}
+
+std::optional<std::pair<double, double>> StepRegion::refine_band_extent(double y_lo, double y_hi,
+                                                                        std::pair<double, double> superset) const {
+  return intersect_extents(y_lo, y_hi, superset, 2, 4);
+}
+
+std::optional<std::pair<double, double>> StepRegion::intersect_extents(double y_lo, double y_hi,
+                                                                       std::pair<double, double> interval, int first,
+                                                                       int last) const {
+  auto [lo, hi] = interval;
+  for (int i = first; i < last; ++i) {
+    const Axis& axis = axes_[i];
     const Vec2& a = axis.a;
     double left = 0.0, right = 0.0;
     if (axis.horizontal) {  // a horizontal axis: disks of radius <= rho around it

@@ -9,8 +9,9 @@
 
 namespace surecover {
 
-// Stad(a, b, r) prepared for row queries: the end disks, and the rectangle's sides that
-// are not horizontal with their slopes (dx/dy), so a row costs no division.
+// Stad(a, b, r) prepared for row queries: the end disks, and the rectangle's long sides
+// that are not horizontal with their slopes (dx/dy), so a row costs no division, and a row
+// crossing both long sides no square root.
 class StadiumRows {
  public:
   StadiumRows(const Vec2& a, const Vec2& b, double r);
@@ -27,7 +28,7 @@ class StadiumRows {
   double r_;
   double y_min_, y_max_;  // the stadium's extent in y
   int sides_ = 0;
-  Side side_[4];
+  Side side_[2];
 };
 
 // The radius (metres) for the Theorem-1 region of the chords of a step whose source or
@@ -48,10 +49,21 @@ class StepRegion {
   // The x-interval of the region on the horizontal line at height y (it is convex), or
   // nullopt when the line misses it.
   std::optional<std::pair<double, double>> row(double y) const;
+  // row(y) in two halves: the interval of Stad(p, q2) n Stad(q, p2) on that line (a superset
+  // of the region's, or nullopt), then the region's from it; row(y) is
+  // refine_row(y, *row_superset(y)), to the bit. A row whose superset holds nothing to count
+  // costs half.
+  std::optional<std::pair<double, double>> row_superset(double y) const;
+  std::optional<std::pair<double, double>> refine_row(double y, std::pair<double, double> superset) const;
   // A superset of the region's x-extent between heights y_lo <= y_hi, or nullopt when the
   // region misses that band: each stadium's extent over the band (exact up to where its
   // axis ends), intersected (the region lies in all four stadia).
   std::optional<std::pair<double, double>> band_extent(double y_lo, double y_hi) const;
+  // band_extent in two halves, as row_superset and refine_row: the extent of the axes of
+  // Stad(p, q2) and Stad(q, p2), then band_extent from it, to the bit.
+  std::optional<std::pair<double, double>> band_extent_superset(double y_lo, double y_hi) const;
+  std::optional<std::pair<double, double>> refine_band_extent(double y_lo, double y_hi,
+                                                              std::pair<double, double> superset) const;
   // Bounding box (lo, hi) of the region's superset Stad(p, q2) n Stad(q, p2).
   std::pair<Vec2, Vec2> bounds() const;
 
@@ -68,7 +80,13 @@ class StepRegion {
     double y_lo, y_hi;     // the axis's extent in y
     double x_lo, x_hi;     // ... and in x
   };
-  StadiumRows stadia_[4];
+  // The interval on the line at y of `interval` and stadia [first, last), or nullopt.
+  std::optional<std::pair<double, double>> intersect_rows(double y, std::pair<double, double> interval, int first,
+                                                          int last) const;
+  // The same for band extents over axes [first, last).
+  std::optional<std::pair<double, double>> intersect_extents(double y_lo, double y_hi, std::pair<double, double> interval,
+                                                             int first, int last) const;
+  StadiumRows stadia_[4];  // Stad(p, q2), Stad(q, p2), Stad(p, p2), Stad(q, q2)
   Axis axes_[4];
 };
 

@@ -36,8 +36,12 @@ TEST(CiExamples, SlurmArrayScriptShardsAndMergesLikeOneRun) {
                   std::to_string(k) + " SLURM_CPUS_PER_TASK=1 bash '" +
                   testing::repo_path("ci/slurm/paper-array.sbatch") + "' > /dev/null 2>&1"), 0) << k;
   }
-  ASSERT_EQ(run(cd + "build/surecover merge shards/shard-1 shards/shard-2 shards/shard-3 --out merged > /dev/null"), 0);
-  ASSERT_EQ(run(cd + "build/surecover batch configs/smoke.yaml --out single --quiet"), 0);
+  // Only the tables are compared: the figures and reports of merged and unsharded runs
+  // have tests of their own (tests/batch/batch_command_test.cpp).
+  ASSERT_EQ(run(cd + "build/surecover merge shards/shard-1 shards/shard-2 shards/shard-3 --out merged --no-figures "
+                     "--no-report > /dev/null"),
+            0);
+  ASSERT_EQ(run(cd + "build/surecover batch configs/smoke.yaml --out single --quiet --no-figures --no-report"), 0);
   const std::string merged = io::read_file(dir / "merged" / "summary.csv");
   EXPECT_EQ(merged, io::read_file(dir / "single" / "summary.csv"));
   EXPECT_GT(std::count(merged.begin(), merged.end(), '\n'), 8);

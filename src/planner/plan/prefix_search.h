@@ -10,8 +10,10 @@ namespace surecover {
 
 // The largest k in [0, count) with length(k) <= budget, where length(0) is taken to fit
 // (it is never asked) and length(count) = full > budget is known. length(k), for k in
-// [1, count), is the caller's (metres, or any unit of the budget); the caller may keep
-// what it computed for the largest fitting k asked, which is the answer when it is not 0.
+// [1, count), is the caller's (metres, or any unit of the budget). Each k asked lies
+// between the largest k found to fit so far and the smallest found not to, so the last
+// fitting k asked is the answer (when it is not 0): the caller may keep what it computed
+// for it.
 //
 // Guesses come from the secant through the last two lengths (length(0) counted as 0),
 // kept inside the bracket between the largest k known to fit and the smallest known not

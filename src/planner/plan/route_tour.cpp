@@ -306,12 +306,11 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
   if (const double full = settings.max_length ? total(nominal_lengths(walked)) : 0.0;
       settings.max_length && full > *settings.max_length) {
     const double metres = *settings.max_length;
-    std::size_t fit_edges = 0;  // the longest prefix walked that fits, and its walk
-    std::optional<Route> fit_walk;
+    std::optional<Route> fit_walk;  // the last walk that fits: the answer's
     const std::size_t fit = longest_fitting_prefix(chosen.size(), full, metres, [&](std::size_t k) {
       Route trial = walk_chain({chosen.begin(), chosen.begin() + static_cast<std::ptrdiff_t>(k)});
       const double length = total(nominal_lengths(trial));
-      if (length <= metres && k > fit_edges) fit_edges = k, fit_walk = std::move(trial);
+      if (length <= metres) fit_walk = std::move(trial);
       return length;
     });
     chosen.resize(fit);

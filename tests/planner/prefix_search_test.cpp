@@ -21,18 +21,24 @@ struct Lengths {
   std::vector<double> of;
   std::size_t asked = 0;
   std::set<std::size_t> keys;
+  std::size_t last_fit = 0;  // the last k asked whose length fitted
 
   std::size_t search(double budget) {
     asked = 0;
     keys.clear();
+    last_fit = 0;
     const std::size_t count = of.size() - 1;
-    return longest_fitting_prefix(count, of.back(), budget, [&](std::size_t k) {
-      EXPECT_GE(k, 1u);
-      EXPECT_LT(k, count);
+    const std::size_t k = longest_fitting_prefix(count, of.back(), budget, [&](std::size_t i) {
+      EXPECT_GE(i, 1u);
+      EXPECT_LT(i, count);
       ++asked;
-      keys.insert(k);
-      return of[k];
+      keys.insert(i);
+      if (of[i] <= budget) last_fit = i;
+      return of[i];
     });
+    // What the router keeps: the walk of the last fitting prefix asked is the answer's.
+    EXPECT_EQ(last_fit, k);
+    return k;
   }
   // The largest k < count with of[k] <= budget (0 when none).
   std::size_t brute_force(double budget) const {
@@ -113,7 +119,6 @@ TEST(PrefixSearch, WhereLengthsFallTooItEndsOnABoundary) {
     if (k + 1 < count) {
       EXPECT_GT(l.of[k + 1], budget) << trial;
     }
-    EXPECT_TRUE(k == 0 || l.keys.count(k)) << "the answer was walked";
     EXPECT_LE(l.asked, worst_case_bound(count)) << trial;
   }
 }

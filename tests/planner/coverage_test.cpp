@@ -549,31 +549,38 @@ TEST(StepRegion, RowsOfRandomStepsAgreeWithPointQueries) {
   EXPECT_GT(checked, 100000);
 }
 
-TEST(StepRegion, HalvesGiveTheRowAndTheBandExtentToTheBit) {
+TEST(StepRegion, TheHalvesSupersetsHoldEveryPointOfTheRegion) {
+  // The coverage grid skips a row (or a band) when the samples under the superset from two
+  // of the four stadia are covered: that is safe only if every point of the region on the
+  // row (in the band) lies in that superset. Checked against the point query (distances to
+  // the four axes), which shares no code with the rows.
   std::mt19937 rng(19);
   std::uniform_real_distribution<double> v(-0.5, 5.5), band(0.0, 0.8);
+  int inside = 0;
   for (const StepRegion& r : random_steps(23, 240)) {
+    const auto [lo, hi] = r.bounds();
     for (int i = 0; i < 40; ++i) {
-      const double y = v(rng);
-      const auto row = r.row(y), wide = r.row_superset(y);
-      ASSERT_EQ(row.has_value(), wide && r.refine_row(y, *wide).has_value());
-      if (!row) continue;
-      const auto refined = r.refine_row(y, *wide);
-      EXPECT_EQ(row->first, refined->first);
-      EXPECT_EQ(row->second, refined->second);
-      EXPECT_LE(wide->first, row->first);
-      EXPECT_GE(wide->second, row->second);
-      const double y1 = y + band(rng);
-      const auto extent = r.band_extent(y, y1), wide_extent = r.band_extent_superset(y, y1);
-      ASSERT_TRUE(extent && wide_extent);  // the band holds a row of the region
-      const auto refined_extent = r.refine_band_extent(y, y1, *wide_extent);
-      ASSERT_TRUE(refined_extent);
-      EXPECT_EQ(extent->first, refined_extent->first);
-      EXPECT_EQ(extent->second, refined_extent->second);
-      EXPECT_LE(wide_extent->first, extent->first);
-      EXPECT_GE(wide_extent->second, extent->second);
+      const double y = v(rng), y1 = y + band(rng);
+      const auto wide = r.row_superset(y);
+      const auto wide_extent = r.band_extent_superset(y, y1);
+      for (double x = lo.x() - 0.05; x < hi.x() + 0.05; x += 0.013) {
+        if (r.contains({x, y})) {
+          ++inside;
+          ASSERT_TRUE(wide) << x << ", " << y;
+          ASSERT_GE(x, wide->first - 1e-9) << y;
+          ASSERT_LE(x, wide->second + 1e-9) << y;
+        }
+        for (const double t : {0.25, 0.5, 0.75, 1.0}) {
+          const double yb = y + t * (y1 - y);
+          if (!r.contains({x, yb})) continue;
+          ASSERT_TRUE(wide_extent) << x << ", " << yb;
+          ASSERT_GE(x, wide_extent->first - 1e-9) << yb;
+          ASSERT_LE(x, wide_extent->second + 1e-9) << yb;
+        }
+      }
     }
   }
+  EXPECT_GT(inside, 10000);
 }
 
 TEST(Envelope, ReachIsRhoTimesOnePlusCosecant) {

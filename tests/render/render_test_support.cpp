@@ -2,13 +2,12 @@
 // DISPLAY and WAYLAND_DISPLAY are removed before any test starts.
 #include "render/render_test_support.h"
 
+#include "support/shared_results.h"
+
 #include <nlohmann/json.hpp>
 #include <png.h>
 
-#include <fcntl.h>
-#include <sys/file.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -170,23 +169,19 @@ void write_synthetic_results(const fs::path& dir) {
 }
 
 const fs::path& smoke_results() {
-  // In the build tree, shared by the test processes (CTest runs each test on its own, some
-  // in parallel): one at a time brings it up to date under a lock; --resume makes that
-  // quick once planned, and replans when the tool or the maps changed.
+  // In the build tree, shared by the test processes: the first to find it stale replans it
+  // (--resume: quick once planned), the others read it as it is (tests/support/shared_results.h).
   static const fs::path dir = [] {
     const fs::path out = SURECOVER_RENDER_TEST_RESULTS;
-    fs::create_directories(out.parent_path());
-    const std::string lock_file = out.string() + ".lock";
-    const int fd = ::open(lock_file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd < 0 || ::flock(fd, LOCK_EX) != 0) throw std::runtime_error("cannot lock " + lock_file);
-    const TempDir scratch;
-    const Outcome o = run_surecover(
-        // No report: no render test reads it, and its step viewers would cost every process.
-        {"batch", std::string(SURECOVER_SOURCE_DIR) + "/configs/smoke.yaml", "--out", out.string(), "--resume", "--quiet",
-         "--no-report"},
-        scratch);
-    ::close(fd);  // releases the lock
-    if (o.exit_code != 0) throw std::runtime_error("surecover batch configs/smoke.yaml failed: " + o.err);
+    const std::string source = SURECOVER_SOURCE_DIR;
+    refresh_shared_results(out, {SURECOVER_BINARY, source + "/configs/smoke.yaml", source + "/maps/small"}, [&] {
+      const TempDir scratch;
+      const Outcome o = run_surecover(
+          // No report: no render test reads it, and its step viewers would cost every process.
+          {"batch", source + "/configs/smoke.yaml", "--out", out.string(), "--resume", "--quiet", "--no-report"},
+          scratch);
+      if (o.exit_code != 0) throw std::runtime_error("surecover batch configs/smoke.yaml failed: " + o.err);
+    });
     return out;
   }();
   return dir;

@@ -1,9 +1,7 @@
 // Purpose: shared helpers of the reports tests.
 #include "reports/reports_test_support.h"
 
-#include <fcntl.h>
-#include <sys/file.h>
-#include <unistd.h>
+#include "support/shared_results.h"
 
 #include <libxml/HTMLparser.h>
 #include <png.h>
@@ -17,33 +15,18 @@ namespace surecover::testing {
 namespace fs = std::filesystem;
 
 const fs::path& smoke_results() {
-  // CTest runs every test in its own process: the first brings the directory up to date
-  // under a lock (--resume replans only what changed), the others find it fresh.
+  // In the build tree, shared by the test processes: the first to find it stale replans it
+  // (--resume replans only what changed) and redraws its report, the others read it as it is
+  // (tests/support/shared_results.h).
   static const fs::path dir = [] {
     const fs::path out = SURECOVER_REPORTS_TEST_RESULTS;
-    fs::create_directories(out.parent_path());
-    const std::string lock_file = out.string() + ".lock";
-    const int fd = ::open(lock_file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd < 0 || ::flock(fd, LOCK_EX) != 0) throw std::runtime_error("cannot lock " + lock_file);
-    // Up to date when its index.html (written last) is newer than the binary, the config
-    // and the maps: then no batch runs at all (each test process would otherwise redraw
-    // the figures).
-    std::error_code ec;
-    const auto written = fs::last_write_time(out / "index.html", ec);
-    bool fresh = !ec && written > fs::last_write_time(SURECOVER_BINARY) &&
-                 written > fs::last_write_time(repo_path("configs/smoke.yaml"));
-    for (const auto& e : fs::recursive_directory_iterator(repo_path("maps/small")))
-      fresh = fresh && e.last_write_time() < written;
-    if (fresh) {
-      ::close(fd);
-      return out;
-    }
-    const TempDir scratch;
-    const Outcome o = run_surecover(
-        {"batch", repo_path("configs/smoke.yaml"), "--out", out.string(), "--resume", "--quiet", "--jobs", "2"},
-        scratch.path());
-    ::close(fd);
-    if (o.exit_code != 0) throw std::runtime_error("surecover batch configs/smoke.yaml failed: " + o.err);
+    refresh_shared_results(out, {SURECOVER_BINARY, repo_path("configs/smoke.yaml"), repo_path("maps/small")}, [&] {
+      const TempDir scratch;
+      const Outcome o = run_surecover(
+          {"batch", repo_path("configs/smoke.yaml"), "--out", out.string(), "--resume", "--quiet", "--jobs", "2"},
+          scratch.path());
+      if (o.exit_code != 0) throw std::runtime_error("surecover batch configs/smoke.yaml failed: " + o.err);
+    });
     return out;
   }();
   return dir;

@@ -13,6 +13,7 @@ extern "C" {
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
+#include <vector>
 
 namespace surecover::render {
 namespace {
@@ -85,6 +86,11 @@ struct Mp4Encoder::Impl {
   AVPacket* packet = nullptr;
   int64_t next_pts = 0;
   bool finished = false;
+  // The frame's RGB rows for swscale, each padded to a multiple of 64 bytes with 64 more
+  // zero bytes at the end: its SIMD readers load past a row's last pixel (valgrind: 16
+  // bytes past the end of an unpadded 320 x 186 image).
+  std::vector<uint8_t> padded_rgb;
+  int padded_stride = 0;
 
   ~Impl() {
     av_packet_free(&packet);
@@ -202,8 +208,16 @@ void Mp4Encoder::add_frame(const RgbImage& image) {
                                 std::to_string(image.height) + ", expected " + std::to_string(m.width) + " x " +
                                 std::to_string(m.height));
   check(av_frame_make_writable(m.frame), "making a frame writable");
-  const uint8_t* planes[1] = {image.rgb.data()};
-  const int strides[1] = {3 * m.width};
+  const std::size_t row = 3 * static_cast<std::size_t>(m.width);
+  if (m.padded_rgb.empty()) {
+    m.padded_stride = static_cast<int>((row + 64 + 63) / 64 * 64);
+    m.padded_rgb.assign(static_cast<std::size_t>(m.padded_stride) * static_cast<std::size_t>(m.height) + 64, 0);
+  }
+  for (int y = 0; y < m.height; ++y)
+    std::memcpy(m.padded_rgb.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(m.padded_stride),
+                image.rgb.data() + static_cast<std::size_t>(y) * row, row);
+  const uint8_t* planes[1] = {m.padded_rgb.data()};
+  const int strides[1] = {m.padded_stride};
   sws_scale(m.scaler, planes, strides, 0, m.height, m.frame->data, m.frame->linesize);
   m.frame->pts = m.next_pts++;
   m.encode(m.frame);

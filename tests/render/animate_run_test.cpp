@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace surecover::render {
@@ -94,7 +95,12 @@ TEST(AnimateRun, GifHasTheFramesOfTheSettingsAndEndsOnTheCcr) {
   expect_first_empty_last_ccr(video, r, 24.0);
 }
 
-TEST(AnimateRun, SameRunSameBytes) {
+TEST(AnimateRun, SameRunSameFrames) {
+  // The region threads do not change the pictures: the GIFs (lossless frames) are the same
+  // byte for byte. The MP4s decode to the same pictures within H.264's loss; their bytes
+  // are not compared: Debian 12's libx264 (core 164), single-threaded, encoded identical
+  // YUV frames of this run into two different streams in about a third of the runs
+  // (measured 2026-12-25; not traced further).
   testing::TempDir dir;
   AnimationOptions options;
   options.fps = 5;
@@ -106,8 +112,16 @@ TEST(AnimateRun, SameRunSameBytes) {
   options.threads = 2;  // the threads build the regions; the pictures do not depend on them
   animate_run(run(), dir / "b.mp4", options);
   animate_run(run(), dir / "b.gif", options);
-  EXPECT_EQ(testing::slurp(dir / "a.mp4"), testing::slurp(dir / "b.mp4"));
   EXPECT_EQ(testing::slurp(dir / "a.gif"), testing::slurp(dir / "b.gif"));
+  const testing::DecodedVideo a = testing::decode_mp4(dir / "a.mp4"), b = testing::decode_mp4(dir / "b.mp4");
+  ASSERT_EQ(a.frames.size(), b.frames.size());
+  ASSERT_FALSE(a.frames.empty());
+  for (std::size_t f = 0; f < a.frames.size(); ++f) {
+    ASSERT_EQ(a.frames[f].rgb.size(), b.frames[f].rgb.size()) << f;
+    double diff = 0.0;
+    for (std::size_t i = 0; i < a.frames[f].rgb.size(); ++i) diff += std::abs(a.frames[f].rgb[i] - b.frames[f].rgb[i]);
+    EXPECT_LT(diff / static_cast<double>(a.frames[f].rgb.size()), 1.0) << "frame " << f;
+  }
 }
 
 TEST(AnimateRun, DefaultsFollowTheFormatAndThePlan) {

@@ -95,6 +95,7 @@ json plan_header_json(const std::string& map_name, const Environment& environmen
                  {"layer_nodes", result.graph_report.layer_nodes},
                  {"face_nodes", result.graph_report.face_nodes},
                  {"corner_nodes", result.graph_report.corner_nodes},
+                 {"gap_nodes", result.graph_report.gap_nodes},
                  {"landing_nodes", result.graph_report.landing_nodes},
                  {"arc_nodes", result.graph_report.arc_nodes},
                  {"landing_rounds", result.graph_report.landing_rounds},

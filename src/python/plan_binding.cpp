@@ -70,6 +70,7 @@ py::dict graph_dict(const PlanResult& r) {
   d["layer_nodes"] = r.graph_report.layer_nodes;
   d["face_nodes"] = r.graph_report.face_nodes;
   d["corner_nodes"] = r.graph_report.corner_nodes;
+  d["gap_nodes"] = r.graph_report.gap_nodes;
   d["landing_nodes"] = r.graph_report.landing_nodes;
   d["arc_nodes"] = r.graph_report.arc_nodes;
   d["landing_rounds"] = r.graph_report.landing_rounds;

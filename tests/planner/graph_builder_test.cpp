@@ -83,14 +83,15 @@ TEST(GraphBuilder, AdaptiveGraphKeepsThePapersNodesAndAddsWithinItsBudget) {
   EXPECT_EQ(paper_report.face_nodes + paper_report.corner_nodes + paper_report.landing_nodes, 0u);
   EXPECT_EQ(adaptive_report.layer_nodes, paper.nodes().size());
   EXPECT_GT(adaptive.nodes().size(), paper.nodes().size());
-  // Nodes on faces within the budget; nodes on arcs on top of it, at most arc_share of the
-  // landing nodes the budget left room for.
+  // Nodes on faces within the budget; nodes on arcs and gap segments on top of it, arcs at
+  // most arc_share of the landing nodes the budget left room for.
   const double budget = a.adaptive.node_budget * static_cast<double>(paper.nodes().size());
-  const auto on_faces = static_cast<double>(adaptive.nodes().size() - adaptive_report.arc_nodes);
+  const auto on_faces =
+      static_cast<double>(adaptive.nodes().size() - adaptive_report.arc_nodes - adaptive_report.gap_nodes);
   EXPECT_LE(on_faces, budget);
   EXPECT_LE(static_cast<double>(adaptive_report.arc_nodes), a.adaptive.arc_share * (budget - static_cast<double>(paper.nodes().size())));
   EXPECT_EQ(adaptive_report.layer_nodes + adaptive_report.face_nodes + adaptive_report.corner_nodes +
-                adaptive_report.landing_nodes,
+                adaptive_report.gap_nodes + adaptive_report.landing_nodes,
             adaptive.nodes().size());
   // Every layer node is in the adaptive graph, unchanged.
   std::vector<std::pair<std::array<double, 4>, int>> have;
@@ -106,7 +107,8 @@ TEST(GraphBuilder, AdaptiveGraphKeepsThePapersNodesAndAddsWithinItsBudget) {
   GraphReport smaller_report;
   const SegmentGraph smaller = build_graph(map.rays(), a, 2 * kDeg, 2, &smaller_report);
   EXPECT_LT(smaller.nodes().size(), adaptive.nodes().size());
-  EXPECT_LE(static_cast<double>(smaller.nodes().size() - smaller_report.arc_nodes), 1.5 * paper.nodes().size());
+  EXPECT_LE(static_cast<double>(smaller.nodes().size() - smaller_report.arc_nodes - smaller_report.gap_nodes),
+            1.5 * paper.nodes().size());
   // With the default extra a second round grows beyond the filled budget, by at most that
   // share of the first round's nodes (and its own arc nodes).
   a.adaptive.node_budget = 3.0;
@@ -322,6 +324,108 @@ TEST(GraphBuilder, AStartThatReachesLittleGetsTheLandingRoundsWhereItCanBe) {
     EXPECT_TRUE(b.built_from(static_cast<int>(v)) || is_landing_node(b.nodes()[v]))
         << "a node placed before the rounds and out of reach is left out: " << v;
   expect_edges_land_in_targets(b, map.cspace(), "focused");
+}
+
+// The openings of two_rooms_door.yaml in C at most 1 m wide, worked out by hand: between
+// the circles of radius rho about the door's four jambs (3.0, 0.9), (3.2, 0.9), (3.2, 2.1),
+// (3.0, 2.1), along the line of each pair's centres (the pairs on one side of the door are
+// closer than 2 rho: no opening between them). Wider ones, up to the largest layer, lie
+// between a jamb and the far wall of a room (2.4 m).
+std::vector<std::pair<Vec2, Vec2>> door_openings(double rho) {
+  const Vec2 jambs[] = {{3.0, 0.9}, {3.2, 0.9}, {3.2, 2.1}, {3.0, 2.1}};
+  std::vector<std::pair<Vec2, Vec2>> out;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) {
+      const Vec2 d = jambs[j] - jambs[i];
+      if (d.norm() <= 2 * rho) continue;
+      const Vec2 u = d / d.norm();
+      out.push_back({jambs[i] + rho * u, jambs[j] - rho * u});
+    }
+  return out;
+}
+
+// Whether the ray x + t d (t > 0) crosses segment [a, b] at least `clear` metres inside it.
+bool crosses(const Vec2& x, const Vec2& d, const Vec2& a, const Vec2& b, double clear) {
+  const Vec2 e = b - a;
+  const double den = cross(d, e);
+  if (std::abs(den) < 1e-12) return false;
+  const double t = cross(a - x, e) / den, mu = cross(a - x, d) / den;
+  return t > 0 && mu * e.norm() >= clear && (1 - mu) * e.norm() >= clear;
+}
+
+TEST(GraphBuilder, GapSegmentsSeeAWholeDoorFromTheirStretch) {
+  const Environment env = load("maps/small/two_rooms_door.yaml");
+  const ConditionedMap map(env, 0.3);
+  const ConfigurationSpace& cs = map.cspace();
+  const double theta = 2 * kDeg;
+  const std::vector<Node> layers = place_layers(cs, table_one_layers());
+  const std::vector<Node> gaps = gap_segments(map.rays(), layers, theta, 0.02, 1.0);
+  ASSERT_FALSE(gaps.empty());
+  const auto openings = door_openings(0.3);
+  ASSERT_EQ(openings.size(), 4u);
+  for (const Node& n : gaps) {
+    SCOPED_TRACE(::testing::PrintToString(n.p.transpose()) + " - " + ::testing::PrintToString(n.q.transpose()));
+    ASSERT_FALSE(cs.is_arc(n.face));
+    const Face& f = cs.faces()[static_cast<std::size_t>(n.face)];
+    EXPECT_NEAR(cross(f.unit(), n.p - f.a), 0.0, 1e-9);
+    EXPECT_NEAR(cross(f.unit(), n.q - f.a), 0.0, 1e-9);
+    EXPECT_GE(n.length, 0.02 - 1e-12);
+    // Some heading sends both extremal rays from every point of the stretch through one
+    // opening: scanned every 0.1 degree, the whole stretch sampled at five points.
+    bool seen = false;
+    for (int k = 0; k < 3600 && !seen; ++k) {
+      const double u = k * 0.1 * kDeg;
+      for (const auto& [a, b] : openings) {
+        bool all = true;
+        for (int i = 0; i <= 4 && all; ++i) {
+          const Vec2 x = n.p + (n.q - n.p) * (i / 4.0);
+          all = crosses(x, direction(u - theta), a, b, 0.0) && crosses(x, direction(u + theta), a, b, 0.0);
+        }
+        seen = seen || all;
+      }
+    }
+    EXPECT_TRUE(seen);
+  }
+  // None is held snugly by a layer node or by another gap segment.
+  for (std::size_t i = 0; i < gaps.size(); ++i)
+    for (std::size_t j = 0; j < gaps.size() + layers.size(); ++j) {
+      const Node& h = j < gaps.size() ? gaps[j] : layers[j - gaps.size()];
+      if (j == i || h.face != gaps[i].face) continue;
+      const bool holds = h.start <= gaps[i].start + 1e-9 && h.start + h.length >= gaps[i].start + gaps[i].length - 1e-9;
+      const bool before = j >= gaps.size() || j < i;  // a layer node, or a gap segment returned before it
+      EXPECT_FALSE(holds && h.length <= 1.5 * gaps[i].length && before) << i << " held by " << j;
+    }
+}
+
+TEST(GraphBuilder, GapSegmentsNeedAnOpeningAndCanBeTurnedOff) {
+  // The square has no corner of W that juts into the room (no arc of C): no opening.
+  const ConditionedMap square(load("maps/small/square.yaml"), 0.3);
+  EXPECT_TRUE(gap_segments(square.rays(), {}, 1 * kDeg, 0.02, 3.0).empty());
+  // A door exactly 2 rho wide: C pinches to a point there, which is no opening (openings up
+  // to 1 m: wider ones lie between a jamb and a room's far wall).
+  const double rho = 0.3;
+  const ConditionedMap pinch(polygon_map({{0, 0}, {3, 0}, {3, 1.2}, {3.2, 1.2}, {3.2, 0}, {6.2, 0}, {6.2, 3}, {3.2, 3},
+                                          {3.2, 1.2 + 2 * rho}, {3, 1.2 + 2 * rho}, {3, 3}, {0, 3}}),
+                             rho);
+  EXPECT_TRUE(gap_segments(pinch.rays(), {}, 1 * kDeg, 0.02, 1.0).empty());
+  // The door is passed from gap segments: some edge from one leaves its room.
+  const ConditionedMap door(load("maps/small/two_rooms_door.yaml"), rho);
+  GraphReport on_report, off_report;
+  const SegmentGraph on = build_graph(door.rays(), settings(GraphKind::kAdaptive), 2 * kDeg, 2, &on_report);
+  EXPECT_GT(on_report.gap_nodes, 0u);
+  bool through = false;
+  for (std::size_t v = 0; v < on.nodes().size(); ++v) {
+    if (!is_gap_node(on.nodes()[v])) continue;
+    const double x = on.nodes()[v].p.x();
+    for (const Edge& e : on.out_edges(static_cast<int>(v))) through = through || (x < 3.0) != (e.p.x() < 3.0);
+  }
+  EXPECT_TRUE(through);
+  expect_edges_land_in_targets(on, door.cspace(), "two rooms, gap segments");
+  GraphSettings off = settings(GraphKind::kAdaptive);
+  off.adaptive.gap_segments = false;
+  const SegmentGraph without = build_graph(door.rays(), off, 2 * kDeg, 2, &off_report);
+  EXPECT_EQ(off_report.gap_nodes, 0u);
+  EXPECT_EQ(without.nodes().size() + on_report.gap_nodes, on.nodes().size());
 }
 
 TEST(GraphBuilder, BadSettingsAreRefused) {

@@ -232,7 +232,8 @@ TEST(TourRouter, DoorsInLineArePassedByWayOfTheJambsCorner) {
   // Three rooms in a column, doors in line (maps/small/doors_in_line.yaml), start in the top
   // room. At 1 degree the rays through the first door split between the second door's
   // jamb and the room beyond: only a node on the arc of C about the jamb (the robot touching
-  // its corner) holds them. Without such nodes (and without the focus on the start's reach,
+  // its corner) holds them, or a gap segment (a stretch from which a whole cone passes both
+  // doors) is the source. Without either (and without the focus on the start's reach,
   // whose extra landing rounds alone pass the first door: 0.63) the plan stays in the top
   // room.
   const io::MapFile map = io::read_map(testing::repo_path("maps/small/doors_in_line.yaml"));
@@ -244,6 +245,10 @@ TEST(TourRouter, DoorsInLineArePassedByWayOfTheJambsCorner) {
   EXPECT_EQ(simulator_violations(map.environment, options, r), 0);
   options.graph.adaptive.arc_segments = false;
   options.graph.adaptive.focus_below = 0.0;
+  const PlanResult gaps_only = plan_coverage(map.environment, options);
+  EXPECT_GT(gaps_only.coverage_ratio, 0.9);
+  EXPECT_EQ(simulator_violations(map.environment, options, gaps_only), 0);
+  options.graph.adaptive.gap_segments = false;
   const PlanResult faces_only = plan_coverage(map.environment, options);
   EXPECT_LT(faces_only.coverage_ratio, 0.5);
 }

@@ -1,4 +1,4 @@
-// Purpose: face, corner and landing segments of the adaptive graph.
+// Purpose: face, corner, gap and landing segments of the adaptive graph.
 #include "planner/graph/adaptive_nodes.h"
 
 #include "planner/graph/segment_graph.h"
@@ -19,6 +19,7 @@ namespace {
 // Layer tags of the adaptive nodes (Node::layer), after the placed layers' indices.
 constexpr int kFaceLayer = 1000;
 constexpr int kCornerLayer = 2000;
+constexpr int kGapLayer = 2500;
 constexpr int kLandingLayer = 3000;
 
 Node node_on(const Face& face, int index, double s0, double s1, int layer) {
@@ -104,6 +105,8 @@ class FaceIndex {
 }  // namespace
 
 bool is_landing_node(const Node& node) { return node.layer >= kLandingLayer; }
+bool is_gap_node(const Node& node) { return node.layer == kGapLayer; }
+bool is_initial_node(const Node& node) { return !is_landing_node(node) && !is_gap_node(node); }
 
 std::vector<Node> face_segments(const ConfigurationSpace& cspace, double shorter_than, double min_segment) {
   std::vector<Node> out;
@@ -156,6 +159,144 @@ std::vector<Node> corner_segments(const ConfigurationSpace& cspace, double min_s
       if (corner_at_start[f]) out.push_back(node_on(faces[f], static_cast<int>(f), 0.0, l, kCornerLayer + k));
       if (corner_at_end[f] && l < lf) out.push_back(node_on(faces[f], static_cast<int>(f), lf - l, lf, kCornerLayer + k));
     }
+  }
+  return out;
+}
+
+namespace {
+
+// An opening of C: the segment a -> b between the closest points of its two sides, nothing
+// of dC across it. A side on an arc needs rays crossing near it to keep clear of the circle.
+struct Opening {
+  Vec2 a;
+  Vec2 b;
+  bool arc_a = true;
+  bool arc_b = true;
+  double width() const { return (b - a).norm(); }
+};
+
+// Whether nothing of dC lies across a -> b: from its middle, the rays towards a and b leave
+// C at a and b.
+bool is_open(const RayShooter& rays, const Vec2& a, const Vec2& b) {
+  const Vec2 m = 0.5 * (a + b);
+  const double half = 0.5 * (b - a).norm();
+  const double tol = 1e-6 + 10.0 * rays.cspace().tolerance();
+  for (const Vec2& end : {a, b}) {
+    const std::optional<RayHit> hit = rays.shoot(m, Vec2((end - m) / half));
+    if (!hit || std::abs(hit->distance - half) > tol) return false;
+  }
+  return true;
+}
+
+// The openings of C at most `max_width` wide, narrowest first: between two arcs along the
+// line of their centres, and between an arc and a face at the foot of the centre.
+std::vector<Opening> openings(const RayShooter& rays, double max_width) {
+  const ConfigurationSpace& cs = rays.cspace();
+  const double tol = cs.tolerance();
+  const auto& arcs = cs.arcs();
+  std::vector<Opening> out;
+  std::vector<PrimitiveRef> near;
+  for (std::size_t i = 0; i < arcs.size(); ++i) {
+    const Vec2 c = arcs[i].centre;
+    const double r = arcs[i].radius;
+    const double reach = r + max_width;
+    near.clear();
+    rays.primitives_near(c - Vec2(reach, reach), c + Vec2(reach, reach), near);
+    for (const PrimitiveRef& ref : near) {
+      if (ref.is_face()) {
+        const Face& f = cs.faces()[static_cast<std::size_t>(ref.index)];
+        const double t = f.unit().dot(c - f.a);
+        if (t <= 0.0 || t >= f.length()) continue;  // the foot lies inside the face
+        const double width = f.inward_normal().dot(c - f.a) - r;
+        if (width <= 10.0 * tol || width > max_width) continue;
+        const Vec2 a = c - r * f.inward_normal(), foot = f.a + t * f.unit();
+        if (is_open(rays, a, foot)) out.push_back({a, foot, true, false});
+      } else if (static_cast<std::size_t>(ref.index) > i) {
+        const Arc& o = arcs[static_cast<std::size_t>(ref.index)];
+        const Vec2 d = o.centre - c;
+        const double width = d.norm() - r - o.radius;
+        if (width <= 10.0 * tol || width > max_width) continue;
+        const Vec2 u = d / d.norm();
+        const Vec2 a = c + r * u, b = o.centre - o.radius * u;
+        if (is_open(rays, a, b)) out.push_back({a, b, true, true});
+      }
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Opening& x, const Opening& y) { return x.width() < y.width(); });
+  return out;
+}
+
+// Narrows [lo, hi] to the t where c0 + c1 t lies in [vmin, vmax] (empty: lo > hi).
+void keep_where(double c0, double c1, double vmin, double vmax, double& lo, double& hi) {
+  if (std::abs(c1) < 1e-12) {
+    if (c0 < vmin || c0 > vmax) hi = lo - 1.0;
+    return;
+  }
+  double t0 = (vmin - c0) / c1, t1 = (vmax - c0) / c1;
+  if (t0 > t1) std::swap(t0, t1);
+  lo = std::max(lo, t0);
+  hi = std::min(hi, t1);
+}
+
+}  // namespace
+
+std::vector<Node> gap_segments(const RayShooter& rays, const std::vector<Node>& nodes, double theta_max,
+                               double min_segment, double max_width) {
+  const ConfigurationSpace& cs = rays.cspace();
+  const double tol = cs.tolerance();
+  const double rho = cs.robot_radius();
+  const FaceIndex index(static_cast<std::size_t>(cs.primitive_count()), nodes);
+  FaceIndex taken(static_cast<std::size_t>(cs.primitive_count()));
+  constexpr double kSnug = 1.5;
+  constexpr double kClear = 1e-3;  // metres: how far inside the opening the extremal rays cross
+  const double offsets[] = {0.0, 15.0, -15.0, 30.0, -30.0, 45.0, -45.0};
+  std::vector<Node> out;
+  std::vector<PrimitiveRef> near;
+  for (const Opening& o : openings(rays, max_width)) {
+    const double w = o.width();
+    const Vec2 e = (o.b - o.a) / w;
+    const Vec2 n = left_normal(e);
+    const Vec2 m = 0.5 * (o.a + o.b);
+    // Beyond this distance the cone is wider than the opening.
+    const double range = 0.5 * w / std::tan(theta_max) + 1.0;
+    near.clear();
+    rays.primitives_near(m - Vec2(range, range), m + Vec2(range, range), near);
+    for (const double side : {1.0, -1.0})
+      for (const double offset_deg : offsets) {
+        const double u = angle_of(-side * n) + offset_deg * std::numbers::pi / 180.0;
+        const Vec2 rays_of[2] = {direction(u - theta_max), direction(u + theta_max)};
+        for (const PrimitiveRef& ref : near) {
+          if (!ref.is_face()) continue;
+          const Face& f = cs.faces()[static_cast<std::size_t>(ref.index)];
+          const Vec2 fu = f.unit();
+          double lo = 0.0, hi = f.length();
+          for (const Vec2& d : rays_of) {
+            const double denominator = cross(d, e);
+            if (f.inward_normal().dot(d) < 1e-3 || std::abs(denominator) < 1e-9) {
+              hi = lo - 1.0;
+              break;
+            }
+            // The ray from f.a + t fu along d meets the opening's line at distance lambda(t),
+            // at mu(t) metres from a: both linear in t.
+            const Vec2 r0 = o.a - f.a;
+            const double cos_beta = std::abs(d.dot(n));
+            const auto clear = [&](bool arc) { return arc ? rho * (1.0 / cos_beta - 1.0) + kClear : kClear; };
+            keep_where(cross(r0, e) / denominator, -cross(fu, e) / denominator, 1e-6, kUnheld, lo, hi);
+            keep_where(cross(r0, d) / denominator, -cross(fu, d) / denominator, clear(o.arc_a), w - clear(o.arc_b), lo, hi);
+          }
+          if (hi - lo < min_segment) continue;
+          // The central ray from the middle reaches the opening before it meets dC.
+          const Vec2 centre = direction(u);
+          const Vec2 x = f.a + 0.5 * (lo + hi) * fu;
+          const double to_line = cross(o.a - x, e) / cross(centre, e);
+          const std::optional<RayHit> hit = rays.shoot(x, centre);
+          if (!hit || hit->distance < to_line - tol) continue;
+          if (index.snuggest(ref.index, lo, hi, tol) <= kSnug * (hi - lo)) continue;
+          if (taken.snuggest(ref.index, lo, hi, tol) <= kSnug * (hi - lo)) continue;
+          taken.add(ref.index, lo, hi);
+          out.push_back(node_on(f, ref.index, lo, hi, kGapLayer));
+        }
+      }
   }
   return out;
 }

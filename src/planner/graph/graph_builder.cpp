@@ -110,6 +110,19 @@ void landing_rounds(const RayShooter& rays, const AdaptiveGraphSettings& a, doub
   }
 }
 
+// Gap segments appended to `nodes` beyond the budget, after the landing rounds: placed
+// before them they drew the rounds' images away from the doors the rounds pass
+// (room_32_32_4 at 1 degree 0.934 -> 0.647; after them 0.978).
+void add_gap_segments(const RayShooter& rays, const GraphSettings& settings, double theta_max, std::vector<Node>& nodes,
+                      GraphReport& r) {
+  if (!settings.adaptive.gap_segments) return;
+  double largest = 0.0;
+  for (const Layer& l : settings.layers) largest = std::max(largest, l.length);
+  std::vector<Node> gaps = gap_segments(rays, nodes, theta_max, settings.adaptive.min_segment, largest);
+  r.gap_nodes += gaps.size();
+  nodes.insert(nodes.end(), gaps.begin(), gaps.end());
+}
+
 // The graph of `nodes`, grouped by face first as SegmentGraph::build takes them (in a
 // stable order).
 SegmentGraph graph_of(const RayShooter& rays, std::vector<Node> nodes, const GraphOptions& options) {
@@ -135,6 +148,7 @@ SegmentGraph build_graph(const RayShooter& rays, const GraphSettings& settings, 
   std::size_t budget = 0;
   std::vector<Node> nodes = initial_nodes(rays, settings, theta_max, threads, r, budget);
   landing_rounds(rays, settings.adaptive, theta_max, threads, nodes, budget, r);
+  add_gap_segments(rays, settings, theta_max, nodes, r);
   SegmentGraph graph = graph_of(rays, std::move(nodes), options);
   // A given start that reaches few of the nodes placed before the landing rounds: the nodes
   // it does not reach are left out, and landing rounds from those it reaches spend the
@@ -142,14 +156,16 @@ SegmentGraph build_graph(const RayShooter& rays, const GraphSettings& settings, 
   const auto few_reached = [&] {
     std::size_t initial = 0, reached = 0;
     for (std::size_t v = 0; v < graph.nodes().size(); ++v)
-      if (!is_landing_node(graph.nodes()[v])) ++initial, reached += graph.built_from(static_cast<int>(v)) ? 1 : 0;
+      if (is_initial_node(graph.nodes()[v])) ++initial, reached += graph.built_from(static_cast<int>(v)) ? 1 : 0;
     return static_cast<double>(reached) < settings.adaptive.focus_below * static_cast<double>(initial);
   };
   if (reach_from && few_reached()) {
     std::vector<Node> kept;
     for (std::size_t v = 0; v < graph.nodes().size(); ++v)
-      if (graph.built_from(static_cast<int>(v))) kept.push_back(graph.nodes()[v]);
+      if (graph.built_from(static_cast<int>(v)) && !is_gap_node(graph.nodes()[v])) kept.push_back(graph.nodes()[v]);
     landing_rounds(rays, settings.adaptive, theta_max, threads, kept, budget, r);
+    r.gap_nodes = 0;  // placed again, for the nodes kept
+    add_gap_segments(rays, settings, theta_max, kept, r);
     r.focused = true;
     graph = graph_of(rays, std::move(kept), options);
   }

@@ -19,6 +19,7 @@ struct GraphReport {
   std::size_t layer_nodes = 0;
   std::size_t face_nodes = 0;
   std::size_t corner_nodes = 0;
+  std::size_t gap_nodes = 0;
   std::size_t landing_nodes = 0;
   std::size_t arc_nodes = 0;  // of the landing nodes, those on arcs of dC
   int landing_rounds = 0;  // rounds that added nodes

@@ -34,6 +34,7 @@ struct AdaptiveGraphSettings {
   double min_segment = 0.02;     // metres: the shortest segment placed
   bool face_segments = true;     // faces shorter than the smallest layer get segments
   bool corner_segments = true;   // short segments ending where two faces meet
+  bool gap_segments = true;      // wall stretches whose cone passes an opening narrower than the largest layer
   bool arc_segments = true;      // landing segments on arcs of dC (the robot at a corner)
   // Arc nodes are placed beyond the node budget: each round at most this share of the
   // face nodes it may add.

@@ -6,6 +6,7 @@ extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
 #include <libavutil/error.h>
+#include <libavutil/imgutils.h>
 #include <libavutil/opt.h>
 #include <libswscale/swscale.h>
 }
@@ -13,7 +14,6 @@ extern "C" {
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
-#include <vector>
 
 namespace surecover::render {
 namespace {
@@ -86,15 +86,15 @@ struct Mp4Encoder::Impl {
   AVPacket* packet = nullptr;
   int64_t next_pts = 0;
   bool finished = false;
-  // The frame's RGB rows for swscale, each padded to a multiple of 64 bytes with 64 more
-  // zero bytes at the end: its SIMD readers load past a row's last pixel (valgrind: 16
-  // bytes past the end of an unpadded 320 x 186 image).
-  std::vector<uint8_t> padded_rgb;
-  int padded_stride = 0;
+  // The picture as swscale reads it, in a buffer libavutil allocated with its padding:
+  // swscale's SIMD loads run past a row's last pixel (valgrind: 16 bytes past the end of
+  // a tight 320 x 186 RGB image).
+  AVFrame* rgb = nullptr;
 
   ~Impl() {
     av_packet_free(&packet);
     av_frame_free(&frame);
+    av_frame_free(&rgb);
     sws_freeContext(scaler);
     avcodec_free_context(&encoder);
     if (format != nullptr) avformat_free_context(format);
@@ -195,6 +195,12 @@ Mp4Encoder::Mp4Encoder(int width, int height, int fps) : impl_(std::make_unique<
   m.frame->colorspace = m.encoder->colorspace;
   m.frame->color_range = m.encoder->color_range;
   check(av_frame_get_buffer(m.frame, 0), "allocating a frame");
+  m.rgb = av_frame_alloc();
+  if (m.rgb == nullptr) throw std::runtime_error("FFmpeg: out of memory");
+  m.rgb->format = AV_PIX_FMT_RGB24;
+  m.rgb->width = width;
+  m.rgb->height = height;
+  check(av_frame_get_buffer(m.rgb, 0), "allocating the RGB picture");
 }
 
 Mp4Encoder::~Mp4Encoder() = default;
@@ -208,17 +214,8 @@ void Mp4Encoder::add_frame(const RgbImage& image) {
                                 std::to_string(image.height) + ", expected " + std::to_string(m.width) + " x " +
                                 std::to_string(m.height));
   check(av_frame_make_writable(m.frame), "making a frame writable");
-  const std::size_t row = 3 * static_cast<std::size_t>(m.width);
-  if (m.padded_rgb.empty()) {
-    m.padded_stride = static_cast<int>((row + 64 + 63) / 64 * 64);
-    m.padded_rgb.assign(static_cast<std::size_t>(m.padded_stride) * static_cast<std::size_t>(m.height) + 64, 0);
-  }
-  for (int y = 0; y < m.height; ++y)
-    std::memcpy(m.padded_rgb.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(m.padded_stride),
-                image.rgb.data() + static_cast<std::size_t>(y) * row, row);
-  const uint8_t* planes[1] = {m.padded_rgb.data()};
-  const int strides[1] = {m.padded_stride};
-  sws_scale(m.scaler, planes, strides, 0, m.height, m.frame->data, m.frame->linesize);
+  av_image_copy_plane(m.rgb->data[0], m.rgb->linesize[0], image.rgb.data(), 3 * m.width, 3 * m.width, m.height);
+  sws_scale(m.scaler, m.rgb->data, m.rgb->linesize, 0, m.height, m.frame->data, m.frame->linesize);
   m.frame->pts = m.next_pts++;
   m.encode(m.frame);
 }

@@ -344,13 +344,13 @@ std::vector<std::pair<Vec2, Vec2>> door_openings(double rho) {
   return out;
 }
 
-// Whether the ray x + t d (t > 0) crosses segment [a, b] at least `clear` metres inside it.
-bool crosses(const Vec2& x, const Vec2& d, const Vec2& a, const Vec2& b, double clear) {
+// Whether the ray x + t d (t > 0) crosses segment [a, b].
+bool crosses(const Vec2& x, const Vec2& d, const Vec2& a, const Vec2& b) {
   const Vec2 e = b - a;
   const double den = cross(d, e);
   if (std::abs(den) < 1e-12) return false;
   const double t = cross(a - x, e) / den, mu = cross(a - x, d) / den;
-  return t > 0 && mu * e.norm() >= clear && (1 - mu) * e.norm() >= clear;
+  return t > 0 && mu >= 0 && mu <= 1;
 }
 
 TEST(GraphBuilder, GapSegmentsSeeAWholeDoorFromTheirStretch) {
@@ -379,7 +379,7 @@ TEST(GraphBuilder, GapSegmentsSeeAWholeDoorFromTheirStretch) {
         bool all = true;
         for (int i = 0; i <= 4 && all; ++i) {
           const Vec2 x = n.p + (n.q - n.p) * (i / 4.0);
-          all = crosses(x, direction(u - theta), a, b, 0.0) && crosses(x, direction(u + theta), a, b, 0.0);
+          all = crosses(x, direction(u - theta), a, b) && crosses(x, direction(u + theta), a, b);
         }
         seen = seen || all;
       }

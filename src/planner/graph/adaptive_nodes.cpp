@@ -270,6 +270,7 @@ std::vector<Node> gap_segments(const RayShooter& rays, const std::vector<Node>& 
           const Face& f = cs.faces()[static_cast<std::size_t>(ref.index)];
           const Vec2 fu = f.unit();
           double lo = 0.0, hi = f.length();
+          const Vec2 r0 = o.a - f.a;
           for (const Vec2& d : rays_of) {
             const double denominator = cross(d, e);
             if (f.inward_normal().dot(d) < 1e-3 || std::abs(denominator) < 1e-9) {
@@ -278,10 +279,10 @@ std::vector<Node> gap_segments(const RayShooter& rays, const std::vector<Node>& 
             }
             // The ray from f.a + t fu along d meets the opening's line at distance lambda(t),
             // at mu(t) metres from a: both linear in t.
-            const Vec2 r0 = o.a - f.a;
             const double cos_beta = std::abs(d.dot(n));
             const auto clear = [&](bool arc) { return arc ? rho * (1.0 / cos_beta - 1.0) + kClear : kClear; };
-            keep_where(cross(r0, e) / denominator, -cross(fu, e) / denominator, 1e-6, kUnheld, lo, hi);
+            keep_where(cross(r0, e) / denominator, -cross(fu, e) / denominator, 1e-6,
+                       std::numeric_limits<double>::infinity(), lo, hi);  // ahead of the face, at any distance
             keep_where(cross(r0, d) / denominator, -cross(fu, d) / denominator, clear(o.arc_a), w - clear(o.arc_b), lo, hi);
           }
           if (hi - lo < min_segment) continue;

@@ -45,15 +45,11 @@ std::size_t uncovered_in_row(const std::uint64_t* row, const std::uint64_t* out,
   return count;
 }
 
-// True when every chunk of `flags` (one byte of chunk bits per word) under columns [c0, c1]
-// is set.
-bool chunks_full(const std::uint8_t* flags, long c0, long c1) {
+// True when every column of `flags` (one bit per column, as bits_) in [c0, c1] is set.
+bool columns_full(const std::uint64_t* flags, long c0, long c1) {
   for (long w = c0 / 64; w <= c1 / 64; ++w) {
-    // The chunks of word w that columns [c0, c1] touch.
-    const long k0 = w == c0 / 64 ? (c0 % 64) / 8 : 0;
-    const long k1 = w == c1 / 64 ? (c1 % 64) / 8 : 7;
-    const auto wanted = static_cast<std::uint8_t>((0xFFu >> (7 - k1)) & (0xFFu << k0));
-    if ((load(flags[w]) & wanted) != wanted) return false;
+    const std::uint64_t mask = word_mask(w, c0, c1);
+    if ((load(flags[w]) & mask) != mask) return false;
   }
   return true;
 }
@@ -107,24 +103,21 @@ void CoverageGrid::update_full(long b, long w) {
     const std::size_t i = static_cast<std::size_t>(r * words_per_row_ + w);
     all &= bits_[i] | outside_[i] | pad;  // only the writer calls this: plain reads
   }
-  std::uint8_t chunks = 0;
-  for (int k = 0; k < 8; ++k)
-    if (((all >> (8 * k)) & 0xFF) == 0xFF) chunks |= static_cast<std::uint8_t>(1u << k);
-  store(full_[static_cast<std::size_t>(b * words_per_row_ + w)], chunks);
+  store(full_[static_cast<std::size_t>(b * words_per_row_ + w)], all);
   const long k = b / kBlockBands;
   const long bands = (rows_ + kBandRows - 1) / kBandRows;
-  std::uint8_t block = 0xFF;
+  std::uint64_t block = ~0ULL;
   for (long i = k * kBlockBands; i < std::min(bands, (k + 1) * kBlockBands); ++i)
     block &= full_[static_cast<std::size_t>(i * words_per_row_ + w)];
   store(block_full_[static_cast<std::size_t>(k * words_per_row_ + w)], block);
 }
 
 bool CoverageGrid::band_full(long b, long c0, long c1) const {
-  return chunks_full(full_.data() + b * words_per_row_, c0, c1);
+  return columns_full(full_.data() + b * words_per_row_, c0, c1);
 }
 
 bool CoverageGrid::block_full(long k, long c0, long c1) const {
-  return chunks_full(block_full_.data() + k * words_per_row_, c0, c1);
+  return columns_full(block_full_.data() + k * words_per_row_, c0, c1);
 }
 
 void CoverageGrid::clear() {
@@ -160,10 +153,10 @@ void CoverageGrid::for_each_row(const StepRegion& region, bool skip_covered, Row
   // The bounding box's columns, one more on each side against rounding of row intervals.
   long b0 = 0, b1 = 0;
   const bool box_has_columns = columns(lo.x() - spacing_, hi.x() + spacing_, b0, b1);
-  // Does the region's extent over rows [r, last] fall on full chunks only (by `full`)?
+  // Does the region's extent over rows [r, last] fall on full columns only (by `full`)?
   // Leaves that extent's columns in [e0, e1] when it does not.
   // The superset from two of the four axes first: when it holds no sample, or only full
-  // chunks, so does the extent, at half the cost.
+  // columns, so does the extent, at half the cost.
   const auto extent_full = [&](long r, long last, long& e0, long& e1, const auto& full) {
     const double y_lo = origin_.y() + (static_cast<double>(r) + 0.5) * spacing_;
     const double y_hi = origin_.y() + (static_cast<double>(last) + 0.5) * spacing_;
@@ -178,7 +171,7 @@ void CoverageGrid::for_each_row(const StepRegion& region, bool skip_covered, Row
   long w0 = b0, w1 = b1;
   for (long r = r0; r <= r1; ++r) {
     // Blocks (64 rows), then bands (8 rows), that the region misses (its extent there holds
-    // no sample) or, with skip_covered, whose chunks under its extent are all full have
+    // no sample) or, with skip_covered, whose columns under its extent are all full have
     // nothing to visit: skipped without computing their rows. The region misses most rows
     // of its bounding box when it is a blob at one end of a long step (open at 1.5 degrees:
     // 66 % of its rows), and is covered over most of them late in a choice of forays.

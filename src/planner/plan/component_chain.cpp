@@ -30,7 +30,7 @@ Chain choose_chain(const RouteInputs& in, const RouteGraph& route, const Compone
     return route.arcs[a].edge >= 0 && representative[static_cast<std::size_t>(route.arcs[a].edge)];
   };
   // Each component's area: its marked edges' regions on a coarse grid, each marked only
-  // where it adds something (a covered region is rejected by the grid's full chunks,
+  // where it adds something (a covered region is rejected by the grid's full columns,
   // without working out its rows). `all` is the union over the components.
   CoverageGrid grid(in.map.environment(), kChainSpacing);
   CoverageGrid all(in.map.environment(), kChainSpacing);

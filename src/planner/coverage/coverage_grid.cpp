@@ -27,16 +27,9 @@ template <typename T> void store(T& v, T value) {
   std::atomic_ref<T>(v).store(value, std::memory_order_relaxed);
 }
 
-// Samples of one row in columns [c0, c1] neither covered nor outside W. Counting is most of
-// the router's time; Debian's baseline x86-64 has no popcnt instruction, so on x86-64 this
-// is also built for CPUs that have it and picked at load time. Not under ThreadSanitizer:
-// the picking runs while the loader relocates, before TSan's runtime starts, and every
-// binary of the tsan preset crashed there.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__POPCNT__) && !defined(__clang__) && \
-    !defined(__SANITIZE_THREAD__)
-[[gnu::target_clones("popcnt", "default")]]
-#endif
-std::size_t uncovered_in_row(const std::uint64_t* row, const std::uint64_t* out, long c0, long c1) {
+// Samples of one row in columns [c0, c1] neither covered nor outside W.
+[[gnu::always_inline]] inline std::size_t uncovered_words(const std::uint64_t* row, const std::uint64_t* out, long c0,
+                                                          long c1) {
   std::size_t count = 0;
   for (long w = c0 / 64; w <= c1 / 64; ++w) {
     const std::uint64_t mask = word_mask(w, c0, c1);
@@ -44,6 +37,40 @@ std::size_t uncovered_in_row(const std::uint64_t* row, const std::uint64_t* out,
   }
   return count;
 }
+
+// Counting is most of the router's time; Debian's baseline x86-64 has no popcnt
+// instruction, so on x86-64 the two counting loops below are also built for CPUs that have
+// it and picked at load time (each a whole loop, so that a row costs no call through the
+// picker). Not under ThreadSanitizer: the picking runs while the loader relocates, before
+// TSan's runtime starts, and every binary of the tsan preset crashed there.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__POPCNT__) && !defined(__clang__) && \
+    !defined(__SANITIZE_THREAD__)
+#define SURECOVER_POPCNT_CLONES [[gnu::target_clones("popcnt", "default")]]
+#else
+#define SURECOVER_POPCNT_CLONES
+#endif
+
+// One row (the rows of a region worked out on the fly).
+SURECOVER_POPCNT_CLONES
+std::size_t uncovered_in_row(const std::uint64_t* row, const std::uint64_t* out, long c0, long c1) {
+  return uncovered_words(row, out, c0, c1);
+}
+
+// The rows of a region worked out before (CoverageGrid::SampleRows), stopping at `enough`.
+SURECOVER_POPCNT_CLONES
+std::size_t uncovered_in_rows(const std::uint64_t* bits, const std::uint64_t* outside, long words_per_row,
+                              const CoverageGrid::SampleRows& rows, std::size_t enough) {
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < rows.c0.size() && count < enough; ++i) {
+    const long c0 = rows.c0[i], c1 = rows.c1[i];
+    if (c0 > c1) continue;
+    const long r = rows.first_row + static_cast<long>(i);
+    count += uncovered_words(bits + r * words_per_row, outside + r * words_per_row, c0, c1);
+  }
+  return count;
+}
+
+#undef SURECOVER_POPCNT_CLONES
 
 // True when every column of `flags` (one bit per column, as bits_) in [c0, c1] is set.
 bool columns_full(const std::uint64_t* flags, long c0, long c1) {
@@ -243,14 +270,7 @@ CoverageGrid::SampleRows CoverageGrid::rows_of(const StepRegion& region) const {
 }
 
 std::size_t CoverageGrid::count_uncovered(const SampleRows& rows, std::size_t enough) const {
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < rows.c0.size() && count < enough; ++i) {
-    const long c0 = rows.c0[i], c1 = rows.c1[i];
-    if (c0 > c1) continue;
-    const long r = rows.first_row + static_cast<long>(i);
-    count += uncovered_in_row(bits_.data() + r * words_per_row_, outside_.data() + r * words_per_row_, c0, c1);
-  }
-  return count;
+  return uncovered_in_rows(bits_.data(), outside_.data(), words_per_row_, rows, enough);
 }
 
 void CoverageGrid::mark(const SampleRows& rows) {

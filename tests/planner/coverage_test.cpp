@@ -387,6 +387,8 @@ TEST(CoverageGrid, BandsAndSamplesOutsideWKeepCountsExact) {
     const StepRegion step = random_step();
     grid.mark(step);
     brute(step, true);
+    // covered() counts every sample marked, each once (the marking loop's own count).
+    EXPECT_EQ(grid.covered(), static_cast<std::size_t>(std::count(covered.begin(), covered.end(), 1))) << k;
   }
   EXPECT_GT(nonzero, 20u);
   EXPECT_GT(zero, 2u);  // late queries fall in covered space: the skips are exercised

@@ -10,12 +10,23 @@
 namespace surecover {
 namespace {
 
-// Bits of 64-bit word w that fall in columns [c0, c1].
-std::uint64_t word_mask(long w, long c0, long c1) {
-  std::uint64_t mask = ~0ULL;
-  if (w == c0 / 64) mask &= ~0ULL << (c0 % 64);
-  if (w == c1 / 64 && c1 % 64 != 63) mask &= (1ULL << (c1 % 64 + 1)) - 1;
-  return mask;
+// The 64-bit words of row columns [c0, c1] (0 <= c0 <= c1): words w0 to w1, the bits of
+// w0 at or right of c0 (`first`) and of w1 at or left of c1 (`last`). Worked out once per
+// row, not per word: these loops are the router's innermost.
+struct ColumnWords {
+  std::uint64_t w0, w1, first, last;
+  ColumnWords(long c0, long c1)
+      : w0(static_cast<std::uint64_t>(c0) / 64), w1(static_cast<std::uint64_t>(c1) / 64),
+        first(~0ULL << (static_cast<std::uint64_t>(c0) % 64)), last(~0ULL >> (63 - static_cast<std::uint64_t>(c1) % 64)) {}
+};
+
+// True when word(w) has every bit of the columns set.
+template <typename Word> [[gnu::always_inline]] inline bool all_set(const ColumnWords& cw, Word&& word) {
+  if (cw.w0 == cw.w1) return (word(cw.w0) & cw.first & cw.last) == (cw.first & cw.last);
+  if ((word(cw.w0) & cw.first) != cw.first) return false;
+  for (std::uint64_t w = cw.w0 + 1; w < cw.w1; ++w)
+    if (word(w) != ~0ULL) return false;
+  return (word(cw.w1) & cw.last) == cw.last;
 }
 
 // bits_ and full_ are read and written as relaxed atomics: count_uncovered may run on
@@ -27,19 +38,20 @@ template <typename T> void store(T& v, T value) {
   std::atomic_ref<T>(v).store(value, std::memory_order_relaxed);
 }
 
-// Samples of one row in columns [c0, c1] neither covered nor outside W.
+// Samples of one row in columns [c0, c1] (0 <= c0 <= c1) neither covered nor outside W
+// (open at 1 degree: 49 instructions a row, 80 with a mask worked out per word).
 [[gnu::always_inline]] inline std::size_t uncovered_words(const std::uint64_t* row, const std::uint64_t* out, long c0,
                                                           long c1) {
-  std::size_t count = 0;
-  for (long w = c0 / 64; w <= c1 / 64; ++w) {
-    const std::uint64_t mask = word_mask(w, c0, c1);
-    count += static_cast<std::size_t>(std::popcount(~(load(row[w]) | out[w]) & mask));
-  }
-  return count;
+  const ColumnWords cw(c0, c1);
+  const auto free_bits = [&](std::uint64_t w) { return ~(load(row[w]) | out[w]); };
+  if (cw.w0 == cw.w1) return static_cast<std::size_t>(std::popcount(free_bits(cw.w0) & cw.first & cw.last));
+  std::size_t count = static_cast<std::size_t>(std::popcount(free_bits(cw.w0) & cw.first));
+  for (std::uint64_t w = cw.w0 + 1; w < cw.w1; ++w) count += static_cast<std::size_t>(std::popcount(free_bits(w)));
+  return count + static_cast<std::size_t>(std::popcount(free_bits(cw.w1) & cw.last));
 }
 
 // Counting is most of the router's time; Debian's baseline x86-64 has no popcnt
-// instruction, so on x86-64 the two counting loops below are also built for CPUs that have
+// instruction, so on x86-64 the counting and marking loops below are also built for CPUs that have
 // it and picked at load time (each a whole loop, so that a row costs no call through the
 // picker). Not under ThreadSanitizer: the picking runs while the loader relocates, before
 // TSan's runtime starts, and every binary of the tsan preset crashed there.
@@ -70,15 +82,36 @@ std::size_t uncovered_in_rows(const std::uint64_t* bits, const std::uint64_t* ou
   return count;
 }
 
+// Sets the bits of the rows (CoverageGrid::SampleRows) in `bits`; returns how many were not
+// set before. The only writer: bits are stored as relaxed atomics for concurrent counts.
+SURECOVER_POPCNT_CLONES
+std::size_t mark_rows(std::uint64_t* bits, long words_per_row, const CoverageGrid::SampleRows& rows) {
+  std::size_t added = 0;
+  const auto set = [&](std::uint64_t& word, std::uint64_t mask) {
+    added += static_cast<std::size_t>(std::popcount(~word & mask));
+    store(word, word | mask);
+  };
+  for (std::size_t i = 0; i < rows.c0.size(); ++i) {
+    const long c0 = rows.c0[i], c1 = rows.c1[i];
+    if (c0 > c1) continue;
+    std::uint64_t* row = bits + (rows.first_row + static_cast<long>(i)) * words_per_row;
+    const ColumnWords cw(c0, c1);
+    if (cw.w0 == cw.w1) {
+      set(row[cw.w0], cw.first & cw.last);
+      continue;
+    }
+    set(row[cw.w0], cw.first);
+    for (std::uint64_t w = cw.w0 + 1; w < cw.w1; ++w) set(row[w], ~0ULL);
+    set(row[cw.w1], cw.last);
+  }
+  return added;
+}
+
 #undef SURECOVER_POPCNT_CLONES
 
 // True when every column of `flags` (one bit per column, as bits_) in [c0, c1] is set.
 bool columns_full(const std::uint64_t* flags, long c0, long c1) {
-  for (long w = c0 / 64; w <= c1 / 64; ++w) {
-    const std::uint64_t mask = word_mask(w, c0, c1);
-    if ((load(flags[w]) & mask) != mask) return false;
-  }
-  return true;
+  return all_set(ColumnWords(c0, c1), [&](std::uint64_t w) { return load(flags[w]); });
 }
 
 }  // namespace
@@ -164,11 +197,7 @@ bool CoverageGrid::columns(double lo, double hi, long& first, long& last) const 
 bool CoverageGrid::row_covered(long r, long c0, long c1) const {
   const std::uint64_t* row = bits_.data() + r * words_per_row_;
   const std::uint64_t* out = outside_.data() + r * words_per_row_;
-  for (long w = c0 / 64; w <= c1 / 64; ++w) {
-    const std::uint64_t mask = word_mask(w, c0, c1);
-    if (((load(row[w]) | out[w]) & mask) != mask) return false;
-  }
-  return true;
+  return all_set(ColumnWords(c0, c1), [&](std::uint64_t w) { return load(row[w]) | out[w]; });
 }
 
 template <typename RowFn>
@@ -196,6 +225,7 @@ void CoverageGrid::for_each_row(const StepRegion& region, bool skip_covered, Row
   // Columns that hold the region's samples in the rows of the current band: its band
   // extent once that is known (narrower than the bounding box when the region is slanted).
   long w0 = b0, w1 = b1;
+  long k0 = b0, k1 = b1;  // ... and its block extent's
   for (long r = r0; r <= r1; ++r) {
     // Blocks (64 rows), then bands (8 rows), that the region misses (its extent there holds
     // no sample) or, with skip_covered, whose columns under its extent are all full have
@@ -210,9 +240,16 @@ void CoverageGrid::for_each_row(const StepRegion& region, bool skip_covered, Row
         r = last;
         continue;
       }
+      k0 = e0, k1 = e1;
     }
     if (r % kBandRows == 0 || r == r0) {
       const long last = std::min(r1, (r / kBandRows + 1) * kBandRows - 1);
+      // A band full under its block's extent (a superset of its own) is skipped before its
+      // own extent is worked out.
+      if (skip_covered && band_full(r / kBandRows, k0, k1)) {
+        r = last;
+        continue;
+      }
       long e0 = 0, e1 = 0;
       if (extent_full(r, last, e0, e1,
                       [&](long c0, long c1) { return skip_covered && band_full(r / kBandRows, c0, c1); })) {
@@ -274,6 +311,8 @@ std::size_t CoverageGrid::count_uncovered(const SampleRows& rows, std::size_t en
 }
 
 void CoverageGrid::mark(const SampleRows& rows) {
+  covered_ += mark_rows(bits_.data(), words_per_row_, rows);
+  // Then the full flags of the words touched, band by band.
   long band = -1, w_lo = 0, w_hi = -1;  // words touched in the current band
   const auto update_band = [&] {
     for (long w = w_lo; w <= w_hi; ++w) update_full(band, w);
@@ -282,12 +321,6 @@ void CoverageGrid::mark(const SampleRows& rows) {
     const long c0 = rows.c0[i], c1 = rows.c1[i];
     if (c0 > c1) continue;
     const long r = rows.first_row + static_cast<long>(i);
-    std::uint64_t* row = bits_.data() + r * words_per_row_;
-    for (long w = c0 / 64; w <= c1 / 64; ++w) {
-      const std::uint64_t mask = word_mask(w, c0, c1);
-      covered_ += static_cast<std::size_t>(std::popcount(~row[w] & mask));
-      store(row[w], row[w] | mask);
-    }
     if (r / kBandRows != band) {
       if (band >= 0) update_band();
       band = r / kBandRows;

@@ -61,9 +61,9 @@ class CoverageGrid {
  private:
   // Cell columns [first, last] whose centres lie in [lo, hi], clamped; false if none.
   bool columns(double lo, double hi, long& first, long& last) const;
-  // True when every sample of row r in columns [c0, c1] is covered or outside W.
+  // True when every sample of row r in columns [c0, c1] (0 <= c0 <= c1) is covered or outside W.
   bool row_covered(long r, long c0, long c1) const;
-  // True when every column of band b (or of block k) in [c0, c1] is full.
+  // True when every column of band b (or of block k) in [c0, c1] (0 <= c0 <= c1) is full.
   bool band_full(long b, long c0, long c1) const;
   bool block_full(long k, long c0, long c1) const;
   // Recomputes full_ of band b, word w, and block_full_ of its block.

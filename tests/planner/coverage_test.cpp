@@ -488,6 +488,41 @@ TEST(CoverageCounts, SampleRowsCountWhatTheirRegionCounts) {
   EXPECT_GT(unique_total, 0u);
 }
 
+TEST(CoverageCounts, CountsSaturateAndSaturatedSamplesStayCovered) {
+  // A count stops at 65535 (16 bits) and is never lowered from there: a sample under that
+  // many regions stays covered, so what a drop loses is never overstated as coverage kept.
+  const Environment w = io::read_map(testing::repo_path("maps/small/room_with_hole.yaml")).environment;
+  const double spacing = 0.02;
+  const CoverageGrid grid(w, spacing);
+  CoverageCounts counts(w, spacing);
+  const Vec2 p = w.min_corner() + Vec2(1.0, 1.0);
+  // Point-to-point steps are stadia: the smaller one's axis lies on the larger one's.
+  const Vec2 a = p + Vec2(1, 1), b = p + Vec2(0.2, 0.2), c = p + Vec2(0.4, 0.4);
+  const CoverageGrid::SampleRows big = grid.rows_of({p, p, a, a, kRho});
+  const CoverageGrid::SampleRows small = grid.rows_of({b, b, c, c, kRho});
+  counts.add(big);
+  const std::size_t all = counts.covered();
+  ASSERT_GT(all, 100u);
+  EXPECT_EQ(counts.unique(big), all);
+  counts.add(small);
+  EXPECT_EQ(counts.covered(), all);  // small lies in big
+  EXPECT_EQ(counts.unique(small), 0u);
+  counts.remove(big);
+  EXPECT_EQ(counts.unique(small), counts.covered());
+  counts.remove(small);
+  EXPECT_EQ(counts.covered(), 0u);
+  for (int k = 0; k < 65536; ++k) counts.add(small);  // one more than the counts hold
+  const std::size_t under_small = counts.covered();
+  EXPECT_GT(under_small, 10u);
+  counts.add(big);
+  EXPECT_EQ(counts.covered(), all);
+  EXPECT_EQ(counts.unique(big), all - under_small);
+  for (int k = 0; k < 70000; ++k) counts.remove(small);
+  EXPECT_EQ(counts.covered(), all);  // saturated: never lowered
+  counts.remove(big);
+  EXPECT_EQ(counts.covered(), under_small);
+}
+
 TEST(StepRegion, BandExtentHoldsEveryRowOfTheBand) {
   // Random steps and bands (some wider than 2 rho, some beyond the region): every row of
   // the region inside the band lies within the band's extent.

@@ -62,19 +62,26 @@ void CoverageCounts::for_each_sample_row(const CoverageGrid::SampleRows& rows, F
   }
 }
 
+// Branch-free, so that the compiler vectorises the loops: inside_ is 0 or 1.
 void CoverageCounts::add_samples(std::size_t i0, std::size_t i1) {
+  std::size_t added = 0;
   for (std::size_t i = i0; i <= i1; ++i) {
-    if (!inside_[i]) continue;
-    if (count_[i] == 0) ++covered_;
-    if (count_[i] < 65535) ++count_[i];
+    const unsigned c = count_[i], in = inside_[i];
+    added += in & static_cast<unsigned>(c == 0);
+    count_[i] = static_cast<std::uint16_t>(c + (in & static_cast<unsigned>(c != 65535)));
   }
+  covered_ += added;
 }
 
 void CoverageCounts::remove_samples(std::size_t i0, std::size_t i1) {
+  std::size_t removed = 0;
   for (std::size_t i = i0; i <= i1; ++i) {
-    if (!inside_[i] || count_[i] == 0 || count_[i] == 65535) continue;
-    if (--count_[i] == 0) --covered_;
+    const unsigned c = count_[i], in = inside_[i];
+    const unsigned down = in & static_cast<unsigned>(c != 0) & static_cast<unsigned>(c != 65535);
+    removed += down & static_cast<unsigned>(c == 1);
+    count_[i] = static_cast<std::uint16_t>(c - down);
   }
+  covered_ -= removed;
 }
 
 std::size_t CoverageCounts::unique_samples(std::size_t i0, std::size_t i1) const {

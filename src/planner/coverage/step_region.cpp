@@ -23,7 +23,7 @@ StadiumRows::StadiumRows(const Vec2& a, const Vec2& b, double r)
   }
 }
 
-std::optional<std::pair<double, double>> StadiumRows::row(double y) const {
+[[gnu::always_inline]] inline std::optional<std::pair<double, double>> StadiumRows::row(double y) const {
   if (y < y_min_ || y > y_max_) return std::nullopt;
   // A row that meets both long sides meets the stadium's boundary there and nowhere else
   // (it is convex): the end disks lie between.

@@ -15,8 +15,9 @@ namespace surecover {
 class StadiumRows {
  public:
   StadiumRows(const Vec2& a, const Vec2& b, double r);
-  // The x-interval of the stadium on the line at height y, or nullopt.
-  std::optional<std::pair<double, double>> row(double y) const;
+  // The x-interval of the stadium on the line at height y, or nullopt. Inlined into
+  // StepRegion's row queries (step_region.cpp), the only callers.
+  inline std::optional<std::pair<double, double>> row(double y) const;
 
  private:
   struct Side {

@@ -17,7 +17,8 @@ struct ColumnWords {
   std::uint64_t w0, w1, first, last;
   ColumnWords(long c0, long c1)
       : w0(static_cast<std::uint64_t>(c0) / 64), w1(static_cast<std::uint64_t>(c1) / 64),
-        first(~0ULL << (static_cast<std::uint64_t>(c0) % 64)), last(~0ULL >> (63 - static_cast<std::uint64_t>(c1) % 64)) {}
+        first(~0ULL << (static_cast<std::uint64_t>(c0) % 64)),
+        last(~0ULL >> (63 - static_cast<std::uint64_t>(c1) % 64)) {}
 };
 
 // True when word(w) has every bit of the columns set.

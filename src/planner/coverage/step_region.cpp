@@ -24,7 +24,6 @@ StadiumRows::StadiumRows(const Vec2& a, const Vec2& b, double r)
   }
 }
 
-
 StepRegion::StepRegion(const Vec2& p_, const Vec2& q_, const Vec2& p2_, const Vec2& q2_, double rho_)
     : p(p_), q(q_), p2(p2_), q2(q2_), rho(rho_),
       stadia_{{p_, q2_, rho_}, {q_, p2_, rho_}, {p_, p2_, rho_}, {q_, q2_, rho_}} {
@@ -48,7 +47,6 @@ bool StepRegion::contains(const Vec2& x) const {
   return distance_to_segment(x, p, q2) <= rho && distance_to_segment(x, q, p2) <= rho &&
          distance_to_segment(x, p, p2) <= rho && distance_to_segment(x, q, q2) <= rho;
 }
-
 
 std::pair<Vec2, Vec2> StepRegion::bounds() const {
   const Vec2 r(rho, rho);

@@ -135,7 +135,8 @@ inline std::optional<std::pair<double, double>> StepRegion::row_superset(double 
   return intersect_rows(y, {-INFINITY, INFINITY}, 0, 2);
 }
 
-inline std::optional<std::pair<double, double>> StepRegion::refine_row(double y, std::pair<double, double> superset) const {
+inline std::optional<std::pair<double, double>> StepRegion::refine_row(double y,
+                                                                        std::pair<double, double> superset) const {
   return intersect_rows(y, superset, 2, 4);
 }
 

@@ -9,7 +9,9 @@
 #include "planner/graph/graph_builder.h"
 #include "planner/plan/components.h"
 #include "planner/plan/conditioned_map.h"
+#include "planner/plan/coverage_candidates.h"
 #include "planner/plan/edge_regions.h"
+#include "planner/plan/route_graph.h"
 #include "planner/plan/route_paper.h"
 #include "planner/plan/route_tour.h"
 #include "planner/plan/start_choice.h"
@@ -25,6 +27,7 @@
 #include <algorithm>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <string>
 #include <tuple>
@@ -251,6 +254,92 @@ TEST(TourRouter, DoorsInLineArePassedByWayOfTheJambsCorner) {
   options.graph.adaptive.gap_segments = false;
   const PlanResult faces_only = plan_coverage(map.environment, options);
   EXPECT_LT(faces_only.coverage_ratio, 0.5);
+}
+
+// The tour's candidates (plan/coverage_candidates.h) against their definition, pair by
+// pair: of each source's edges to one face, clustered by heading, the one landing in the
+// shortest node; then dropped when a kept edge of the same faces, a heading step at most
+// one away and a heading within the sweep width comes from a strictly shorter source
+// inside its source, in the same component. On Table I graphs, whose layers nest, and a
+// small adaptive one, whose landing nodes do.
+TEST(CoverageCandidates, MatchTheirDefinitionByBruteForce) {
+  std::size_t dominated_seen = 0;
+  for (const char* name : {"doors_in_line", "tight_side_door"}) {
+    const io::MapFile file = io::read_map(testing::repo_path(std::string("maps/small/") + name + ".yaml"));
+    const ConditionedMap map(file.environment, 0.3);
+    for (const auto& [theta_deg, adaptive] : {std::pair{1.0, false}, std::pair{2.5, false}, std::pair{2.5, true}}) {
+      if (adaptive && std::string(name) != "doors_in_line") continue;  // one is enough, and slow to ask
+      const double theta = theta_deg * kDeg;
+      GraphSettings settings;
+      settings.kind = adaptive ? GraphKind::kAdaptive : GraphKind::kPaper;
+      settings.adaptive.max_edges = 30000;  // landing nodes, kept small enough to ask every pair
+      const SegmentGraph g = build_graph(map.rays(), settings, theta, 2);
+      const EdgeMeasures measures = measure_edges(g);
+      const RouteGraph route(g, map.cspace().tolerance());
+      std::vector<char> allowed(g.edges().size(), 1);
+      for (std::size_t e = 0; e < allowed.size(); e += 7) allowed[e] = 0;  // some edges not allowed
+      const double width = 0.125 * theta, sliver = 0.01;
+      const std::vector<char> keep = coverage_candidates(g, measures, width, sliver, allowed, route.component);
+
+      // First: per source and target face, the heading clusters of the sorted out-edges.
+      std::vector<char> first(g.edges().size(), 0);
+      for (std::size_t v = 0; v < g.nodes().size(); ++v) {
+        std::vector<std::tuple<int, double, std::size_t>> out;  // (face, heading, edge)
+        for (std::size_t k = 0; k < g.out_edges(static_cast<int>(v)).size(); ++k) {
+          const std::size_t e = g.first_out_edge(static_cast<int>(v)) + k;
+          out.emplace_back(g.nodes()[static_cast<std::size_t>(g.edges()[e].target)].face, g.edges()[e].u, e);
+        }
+        std::sort(out.begin(), out.end());
+        for (std::size_t i = 0; i < out.size();) {
+          const auto [face, u, e] = out[i];
+          const double w = sweep_width(width, sliver, measures.length[e]);
+          std::size_t best = i, j = i + 1;
+          for (; j < out.size() && std::get<0>(out[j]) == face && std::get<1>(out[j]) - u <= w; ++j)
+            if (g.nodes()[static_cast<std::size_t>(g.edges()[std::get<2>(out[j])].target)].length <
+                g.nodes()[static_cast<std::size_t>(g.edges()[std::get<2>(out[best])].target)].length)
+              best = j;
+          first[std::get<2>(out[best])] = allowed[std::get<2>(out[best])];
+          i = j;
+        }
+      }
+      // Then: dominance, every kept pair asked.
+      std::vector<std::size_t> kept;
+      for (std::size_t e = 0; e < first.size(); ++e)
+        if (first[e]) kept.push_back(e);
+      const auto source = [&](std::size_t e) -> const Node& {
+        return g.nodes()[static_cast<std::size_t>(g.edges()[e].source)];
+      };
+      const auto target_face = [&](std::size_t e) { return g.nodes()[static_cast<std::size_t>(g.edges()[e].target)].face; };
+      const auto step = [&](std::size_t e) { return static_cast<long>(std::floor(g.edges()[e].u / width)); };
+      std::map<std::pair<int, int>, std::vector<std::size_t>> by_faces;  // every pair asked is in one
+      for (const std::size_t e : kept) by_faces[{source(e).face, target_face(e)}].push_back(e);
+      std::size_t dominated = 0;
+      for (const std::size_t a : kept) {
+        const Node& sa = source(a);
+        bool found = false;
+        for (const std::size_t b : by_faces[{sa.face, target_face(a)}]) {
+          const Node& sb = source(b);
+          if (sb.face != sa.face || target_face(b) != target_face(a) || std::abs(step(b) - step(a)) > 1) continue;
+          if (route.component[static_cast<std::size_t>(g.edges()[b].source)] !=
+              route.component[static_cast<std::size_t>(g.edges()[a].source)])
+            continue;
+          const bool inside = sb.start >= sa.start - 1e-9 && sb.start + sb.length <= sa.start + sa.length + 1e-9 &&
+                              sb.length < sa.length - 1e-9;
+          if (inside && std::abs(wrap_angle(g.edges()[b].u - g.edges()[a].u)) <= sweep_width(width, sliver, measures.length[a]))
+            found = true;
+        }
+        const std::string what = std::string(name) + " at " + std::to_string(theta_deg) + " degrees, edge " + std::to_string(a);
+        EXPECT_EQ(static_cast<bool>(keep[a]), !found) << what;
+        dominated += found;
+      }
+      for (std::size_t e = 0; e < keep.size(); ++e)
+        if (!first[e]) {
+          EXPECT_FALSE(keep[e]) << name << " edge " << e;
+        }
+      dominated_seen += dominated;
+    }
+  }
+  EXPECT_GT(dominated_seen, 0u) << "no edge was dominated: the second rule went untested";
 }
 
 // A known start: the graph builds out-edges only where a robot starting there can come to

@@ -50,12 +50,14 @@ std::vector<char> coverage_candidates(const SegmentGraph& g, const EdgeMeasures&
   // Dominance across nested sources: group the kept edges by (source face, target face,
   // heading in steps of `width`), and drop an edge when an edge of the same or a
   // neighbouring step comes from a strictly shorter source inside its source.
-  // Each kept edge with what the test needs of it and its source, side by side.
+  // Each kept edge with what the test needs of it and its source, side by side (read in
+  // edge order here, so the scan below makes no random reads into the graph).
   struct Key {
     int from_face, to_face;
     long step;
     std::size_t edge;
     double u;
+    double w;  // sweep_width of the edge
     int source_component;
     double source_start, source_length;
   };
@@ -64,7 +66,8 @@ std::vector<char> coverage_candidates(const SegmentGraph& g, const EdgeMeasures&
     if (keep[e]) {
       const auto v = static_cast<std::size_t>(g.edges()[e].source);
       keys.push_back({g.nodes()[v].face, face_of(e), static_cast<long>(std::floor(g.edges()[e].u / width)), e,
-                      g.edges()[e].u, component[v], g.nodes()[v].start, node_length[v]});
+                      g.edges()[e].u, sweep_width(width, sliver, measures.length[e]), component[v],
+                      g.nodes()[v].start, node_length[v]});
     }
   // Within a step, by where the source starts: a source inside a's starts within a's span.
   std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
@@ -77,30 +80,43 @@ std::vector<char> coverage_candidates(const SegmentGraph& g, const EdgeMeasures&
            small.source_start + small.source_length <= big.source_start + big.source_length + tol &&
            small.source_length < big.source_length - tol;
   };
-  std::vector<char> dominated(g.edges().size(), 0);
+  const auto same_pair = [](const Key& a, const Key& b) { return a.from_face == b.from_face && a.to_face == b.to_face; };
+  // Runs of one (source face, target face, step), in key order: [begin, end).
+  std::vector<std::pair<std::size_t, std::size_t>> runs;
   for (std::size_t i = 0; i < keys.size();) {
-    std::size_t j = i;  // [i, j): one (source face, target face)
-    while (j < keys.size() && keys[j].from_face == keys[i].from_face && keys[j].to_face == keys[i].to_face) ++j;
-    const auto group_begin = keys.begin() + static_cast<std::ptrdiff_t>(i);
-    const auto group_end = keys.begin() + static_cast<std::ptrdiff_t>(j);
-    for (auto a = group_begin; a != group_end; ++a) {
-      const double w = sweep_width(width, sliver, measures.length[a->edge]);
-      const double a_end = a->source_start + a->source_length + tol;
+    std::size_t j = i + 1;
+    while (j < keys.size() && same_pair(keys[j], keys[i]) && keys[j].step == keys[i].step) ++j;
+    runs.push_back({i, j});
+    i = j;
+  }
+  std::vector<char> dominated(g.edges().size(), 0);
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    // The runs of the steps next to this one's, with the same faces (at most one each side).
+    const Key& first = keys[runs[r].first];
+    std::pair<std::size_t, std::size_t> near[3] = {{0, 0}, runs[r], {0, 0}};
+    if (r > 0 && same_pair(keys[runs[r - 1].first], first) && keys[runs[r - 1].first].step == first.step - 1)
+      near[0] = runs[r - 1];
+    if (r + 1 < runs.size() && same_pair(keys[runs[r + 1].first], first) && keys[runs[r + 1].first].step == first.step + 1)
+      near[2] = runs[r + 1];
+    // In each of them, the first key starting at or after a's start less tol: a's start only
+    // grows along the run, so each cursor only moves forward.
+    std::size_t cursor[3] = {near[0].first, near[1].first, near[2].first};
+    for (std::size_t i = runs[r].first; i < runs[r].second; ++i) {
+      const Key& a = keys[i];
+      const double a_end = a.source_start + a.source_length + tol;
       bool found = false;
-      for (long step = a->step - 1; step <= a->step + 1 && !found; ++step) {
-        auto b = std::lower_bound(group_begin, group_end, std::pair{step, a->source_start - tol},
-                                  [](const Key& k, const std::pair<long, double>& at) {
-                                    return k.step != at.first ? k.step < at.first : k.source_start < at.second;
-                                  });
-        for (; b != group_end && b->step == step && b->source_start <= a_end; ++b)
-          if (inside(*b, *a) && b->source_component == a->source_component && std::abs(wrap_angle(b->u - a->u)) <= w) {
+      for (int s = 0; s < 3 && !found; ++s) {
+        std::size_t& b = cursor[s];
+        while (b < near[s].second && keys[b].source_start < a.source_start - tol) ++b;
+        for (std::size_t k = b; k < near[s].second && keys[k].source_start <= a_end; ++k)
+          if (inside(keys[k], a) && keys[k].source_component == a.source_component &&
+              std::abs(wrap_angle(keys[k].u - a.u)) <= a.w) {
             found = true;
             break;
           }
       }
-      if (found) dominated[a->edge] = 1;
+      if (found) dominated[a.edge] = 1;
     }
-    i = j;
   }
   for (std::size_t e = 0; e < g.edges().size(); ++e)
     if (dominated[e]) keep[e] = 0;

@@ -1,10 +1,15 @@
-// Purpose: tests of W's validation and normalisation (planner/geometry/environment.h).
+// Purpose: tests of W's validation and normalisation (planner/geometry/environment.h), and
+// of the angle helpers of planner/geometry/vec2.h.
 #include "planner/geometry/environment.h"
+#include "planner/geometry/vec2.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <random>
+#include <vector>
 
 namespace surecover {
 namespace {
@@ -98,6 +103,39 @@ TEST(Environment, RejectsInvalidGeometryWithAReason) {
   Polygon flat;
   flat.outer = {{0, 0}, {1, 0}, {2, 0}};
   expect_error(flat, "fewer than 3");
+}
+
+// wrap_angle skips fmod for angles under 2 pi: the same result to the bit as wrapping every
+// angle with fmod, on both sides of every boundary and on random angles.
+TEST(WrapAngle, IsFmodWrappingToTheBit) {
+  const double pi = std::numbers::pi, two_pi = 2.0 * std::numbers::pi;
+  const auto reference = [&](double a) {
+    a = std::fmod(a, two_pi);
+    if (a <= -pi) a += two_pi;
+    if (a > pi) a -= two_pi;
+    return a;
+  };
+  std::vector<double> angles = {0.0, -0.0, 1e-300, -1e-300};
+  for (const double edge : {pi, two_pi, 3 * pi, 4 * pi, 100 * pi})
+    for (const double sign : {1.0, -1.0})
+      for (double a = sign * edge, k = 0; k < 3; ++k) {
+        angles.push_back(a);
+        angles.push_back(std::nextafter(a, 0.0));
+        angles.push_back(std::nextafter(a, sign * INFINITY));
+        a = std::nextafter(a, sign * INFINITY);
+      }
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> spread(-40.0, 40.0);
+  for (int i = 0; i < 100000; ++i) angles.push_back(spread(random));
+  for (const double a : angles) {
+    const double w = wrap_angle(a), r = reference(a);
+    EXPECT_EQ(std::signbit(w), std::signbit(r)) << a;
+    EXPECT_EQ(w, r) << a;
+    EXPECT_GT(w, -pi) << a;
+    EXPECT_LE(w, pi) << a;
+  }
+  EXPECT_TRUE(std::isnan(wrap_angle(NAN)));
+  EXPECT_TRUE(std::isnan(wrap_angle(INFINITY)));
 }
 
 }  // namespace

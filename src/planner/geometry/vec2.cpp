@@ -8,7 +8,9 @@ namespace surecover {
 
 double wrap_angle(double a) {
   constexpr double two_pi = 2.0 * std::numbers::pi;
-  a = std::fmod(a, two_pi);
+  // fmod is exact and leaves |a| < 2 pi as it is: only larger angles need it (most callers
+  // wrap differences of two wrapped angles).
+  if (!(std::abs(a) < two_pi)) a = std::fmod(a, two_pi);
   if (a <= -std::numbers::pi) a += two_pi;
   if (a > std::numbers::pi) a -= two_pi;
   return a;

@@ -387,8 +387,13 @@ TEST(CoverageGrid, BandsAndSamplesOutsideWKeepCountsExact) {
     const StepRegion step = random_step();
     grid.mark(step);
     brute(step, true);
-    // covered() counts every sample marked, each once (the marking loop's own count).
-    EXPECT_EQ(grid.covered(), static_cast<std::size_t>(std::count(covered.begin(), covered.end(), 1))) << k;
+    // covered() counts every sample marked inside W, each once (the marking loop's own
+    // count: the samples outside W are set from the start, so they are never new).
+    std::size_t marked_inside = 0;
+    for (long r = 0; r < rows; ++r)
+      for (long c = 0; c < cols; ++c)
+        if (covered[static_cast<std::size_t>(r * cols + c)] && inside(w.polygon(), sample(r, c))) ++marked_inside;
+    EXPECT_EQ(grid.covered(), marked_inside) << k;
   }
   EXPECT_GT(nonzero, 20u);
   EXPECT_GT(zero, 2u);  // late queries fall in covered space: the skips are exercised

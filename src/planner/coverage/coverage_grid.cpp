@@ -40,11 +40,11 @@ template <typename T> void store(T& v, T value) {
 }
 
 // Samples of one row in columns [c0, c1] (0 <= c0 <= c1) neither covered nor outside W
-// (open at 1 degree: 49 instructions a row, 80 with a mask worked out per word).
-[[gnu::always_inline]] inline std::size_t uncovered_words(const std::uint64_t* row, const std::uint64_t* out, long c0,
-                                                          long c1) {
+// (open at 1 degree: 49 instructions a row, 80 with a mask worked out per word). The bits
+// of samples outside W are set from the start, so one array is read.
+[[gnu::always_inline]] inline std::size_t uncovered_words(const std::uint64_t* row, long c0, long c1) {
   const ColumnWords cw(c0, c1);
-  const auto free_bits = [&](std::uint64_t w) { return ~(load(row[w]) | out[w]); };
+  const auto free_bits = [&](std::uint64_t w) { return ~load(row[w]); };
   if (cw.w0 == cw.w1) return static_cast<std::size_t>(std::popcount(free_bits(cw.w0) & cw.first & cw.last));
   std::size_t count = static_cast<std::size_t>(std::popcount(free_bits(cw.w0) & cw.first));
   for (std::uint64_t w = cw.w0 + 1; w < cw.w1; ++w) count += static_cast<std::size_t>(std::popcount(free_bits(w)));
@@ -65,26 +65,26 @@ template <typename T> void store(T& v, T value) {
 
 // One row (the rows of a region worked out on the fly).
 SURECOVER_POPCNT_CLONES
-std::size_t uncovered_in_row(const std::uint64_t* row, const std::uint64_t* out, long c0, long c1) {
-  return uncovered_words(row, out, c0, c1);
+std::size_t uncovered_in_row(const std::uint64_t* row, long c0, long c1) {
+  return uncovered_words(row, c0, c1);
 }
 
 // The rows of a region worked out before (CoverageGrid::SampleRows), stopping at `enough`.
 SURECOVER_POPCNT_CLONES
-std::size_t uncovered_in_rows(const std::uint64_t* bits, const std::uint64_t* outside, long words_per_row,
-                              const CoverageGrid::SampleRows& rows, std::size_t enough) {
+std::size_t uncovered_in_rows(const std::uint64_t* bits, long words_per_row, const CoverageGrid::SampleRows& rows,
+                              std::size_t enough) {
   std::size_t count = 0;
   for (std::size_t i = 0; i < rows.c0.size() && count < enough; ++i) {
     const long c0 = rows.c0[i], c1 = rows.c1[i];
     if (c0 > c1) continue;
     const long r = rows.first_row + static_cast<long>(i);
-    count += uncovered_words(bits + r * words_per_row, outside + r * words_per_row, c0, c1);
+    count += uncovered_words(bits + r * words_per_row, c0, c1);
   }
   return count;
 }
 
 // Sets the bits of the rows (CoverageGrid::SampleRows) in `bits`; returns how many were not
-// set before. The only writer: bits are stored as relaxed atomics for concurrent counts.
+// set before (samples outside W are set already, so they are not counted). The only writer: bits are stored as relaxed atomics for concurrent counts.
 SURECOVER_POPCNT_CLONES
 std::size_t mark_rows(std::uint64_t* bits, long words_per_row, const CoverageGrid::SampleRows& rows) {
   std::size_t added = 0;
@@ -152,6 +152,7 @@ CoverageGrid::CoverageGrid(const Environment& w, double spacing)
       if (k % 2 == 0) row[c / 64] |= 1ULL << (c % 64);
     }
   }
+  bits_ = outside_;
   for (long b = 0; b * kBandRows < rows_; ++b)
     for (long wd = 0; wd < words_per_row_; ++wd) update_full(b, wd);
 }
@@ -162,7 +163,7 @@ void CoverageGrid::update_full(long b, long w) {
   std::uint64_t all = ~0ULL;
   for (long r = b * kBandRows; r < std::min(rows_, (b + 1) * kBandRows); ++r) {
     const std::size_t i = static_cast<std::size_t>(r * words_per_row_ + w);
-    all &= bits_[i] | outside_[i] | pad;  // only the writer calls this: plain reads
+    all &= bits_[i] | pad;  // only the writer calls this: plain reads
   }
   store(full_[static_cast<std::size_t>(b * words_per_row_ + w)], all);
   const long k = b / kBlockBands;
@@ -182,7 +183,7 @@ bool CoverageGrid::block_full(long k, long c0, long c1) const {
 }
 
 void CoverageGrid::clear() {
-  std::fill(bits_.begin(), bits_.end(), 0);
+  bits_ = outside_;
   for (long b = 0; b * kBandRows < rows_; ++b)
     for (long w = 0; w < words_per_row_; ++w) update_full(b, w);
   covered_ = 0;
@@ -197,8 +198,7 @@ bool CoverageGrid::columns(double lo, double hi, long& first, long& last) const 
 
 bool CoverageGrid::row_covered(long r, long c0, long c1) const {
   const std::uint64_t* row = bits_.data() + r * words_per_row_;
-  const std::uint64_t* out = outside_.data() + r * words_per_row_;
-  return all_set(ColumnWords(c0, c1), [&](std::uint64_t w) { return load(row[w]) | out[w]; });
+  return all_set(ColumnWords(c0, c1), [&](std::uint64_t w) { return load(row[w]); });
 }
 
 template <typename RowFn>
@@ -284,7 +284,7 @@ void CoverageGrid::for_each_row(const StepRegion& region, bool skip_covered, Row
 std::size_t CoverageGrid::count_uncovered(const StepRegion& region, std::size_t enough) const {
   std::size_t count = 0;
   for_each_row(region, true, [&](long r, long c0, long c1) {
-    count += uncovered_in_row(bits_.data() + r * words_per_row_, outside_.data() + r * words_per_row_, c0, c1);
+    count += uncovered_in_row(bits_.data() + r * words_per_row_, c0, c1);
     return count < enough;
   });
   return count;
@@ -308,7 +308,7 @@ CoverageGrid::SampleRows CoverageGrid::rows_of(const StepRegion& region) const {
 }
 
 std::size_t CoverageGrid::count_uncovered(const SampleRows& rows, std::size_t enough) const {
-  return uncovered_in_rows(bits_.data(), outside_.data(), words_per_row_, rows, enough);
+  return uncovered_in_rows(bits_.data(), words_per_row_, rows, enough);
 }
 
 void CoverageGrid::mark(const SampleRows& rows) {
@@ -338,9 +338,9 @@ void CoverageGrid::mark(const SampleRows& rows) {
 void CoverageGrid::mark(const CoverageGrid& other) {
   if (!same_samples(other)) throw std::invalid_argument("CoverageGrid::mark: the grids sample different points");
   covered_ = 0;
-  for (std::size_t i = 0; i < bits_.size(); ++i) {
-    store(bits_[i], bits_[i] | other.bits_[i]);
-    covered_ += static_cast<std::size_t>(std::popcount(bits_[i]));
+  for (std::size_t i = 0; i < bits_.size(); ++i) {  // covered: set, and inside W here
+    store(bits_[i], bits_[i] | (other.bits_[i] & ~other.outside_[i]));
+    covered_ += static_cast<std::size_t>(std::popcount(bits_[i] & ~outside_[i]));
   }
   for (long b = 0; b * kBandRows < rows_; ++b)
     for (long w = 0; w < words_per_row_; ++w) update_full(b, w);

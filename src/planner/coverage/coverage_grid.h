@@ -54,6 +54,7 @@ class CoverageGrid {
   void mark(const StepRegion& region);
   // Marks every sample covered in `other`, which has the same samples (same_samples).
   void mark(const CoverageGrid& other);
+  // Samples inside W marked covered (those outside W are never counted, as in counts).
   std::size_t covered() const { return covered_; }
   // Every sample uncovered again (as constructed).
   void clear();
@@ -77,7 +78,9 @@ class CoverageGrid {
   long cols_ = 0;
   long rows_ = 0;
   long words_per_row_ = 0;
-  std::vector<std::uint64_t> bits_;     // 1 = covered
+  // 1 = covered or outside W: the samples outside W are set from the start (from outside_),
+  // so counts read one array. covered_ counts the samples inside W set since.
+  std::vector<std::uint64_t> bits_;
   std::vector<std::uint64_t> outside_;  // 1 = outside W (all 0 without W)
   // Bands of kBandRows rows: bit c % 64 of full_[b * words_per_row_ + c / 64] is set when
   // the samples of band b in column c are all covered or outside W, so a region whose

@@ -272,7 +272,7 @@ TEST(CoverageCandidates, MatchTheirDefinitionByBruteForce) {
       const double theta = theta_deg * kDeg;
       GraphSettings settings;
       settings.kind = adaptive ? GraphKind::kAdaptive : GraphKind::kPaper;
-      settings.adaptive.max_edges = 30000;  // landing nodes, kept small enough to ask every pair
+      settings.adaptive.max_edges = 30000;  // a lower edge limit: fewer landing nodes, so every pair can be asked
       const SegmentGraph g = build_graph(map.rays(), settings, theta, 2);
       const EdgeMeasures measures = measure_edges(g);
       const RouteGraph route(g, map.cspace().tolerance());
@@ -319,7 +319,7 @@ TEST(CoverageCandidates, MatchTheirDefinitionByBruteForce) {
         bool found = false;
         for (const std::size_t b : by_faces[{sa.face, target_face(a)}]) {
           const Node& sb = source(b);
-          if (sb.face != sa.face || target_face(b) != target_face(a) || std::abs(step(b) - step(a)) > 1) continue;
+          if (std::abs(step(b) - step(a)) > 1) continue;  // same faces: by_faces
           if (route.component[static_cast<std::size_t>(g.edges()[b].source)] !=
               route.component[static_cast<std::size_t>(g.edges()[a].source)])
             continue;

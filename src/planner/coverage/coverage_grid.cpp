@@ -84,7 +84,8 @@ std::size_t uncovered_in_rows(const std::uint64_t* bits, long words_per_row, con
 }
 
 // Sets the bits of the rows (CoverageGrid::SampleRows) in `bits`; returns how many were not
-// set before (samples outside W are set already, so they are not counted). The only writer: bits are stored as relaxed atomics for concurrent counts.
+// set before (samples outside W are set already, so they are not counted). The only
+// writer: bits are stored as relaxed atomics for concurrent counts.
 SURECOVER_POPCNT_CLONES
 std::size_t mark_rows(std::uint64_t* bits, long words_per_row, const CoverageGrid::SampleRows& rows) {
   std::size_t added = 0;

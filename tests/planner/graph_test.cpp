@@ -12,8 +12,12 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <iterator>
 #include <numbers>
+#include <random>
 #include <string>
 
 namespace surecover {
@@ -66,6 +70,59 @@ TEST(HeadingInterval, DirectionsAndIntersectionsAcrossTheBranchCut) {
   ASSERT_TRUE(i);
   EXPECT_NEAR(i->width, 3.5 - (2 * std::numbers::pi - 3.0), 1e-12);
   EXPECT_FALSE(intersect({0.0, 0.1}, {1.0, 0.1}));
+}
+
+// LandingActions turns down pairs whose cones are apart with cross products alone: every
+// answer must be landing_actions', to the bit, also where the cones touch or nearly do.
+TEST(HeadingInterval, LandingActionsAnswersAsTheDefinitionToTheBit) {
+  std::mt19937_64 random(20261225);
+  std::uniform_real_distribution<double> coordinate(-5.0, 5.0), unit(0.0, 1.0);
+  const double gaps[] = {-0.1, -1e-2, -1e-3, -1e-6, -1e-8, -2e-9, -5e-10, -1e-12, 0.0,
+                         1e-12, 5e-10, 2e-9, 1e-8, 1e-6, 1e-3, 1e-2, 0.1};
+  std::size_t empty = 0, found = 0, near_touching = 0, cones_apart = 0;
+  for (int trial = 0; trial < 60000; ++trial) {
+    const double theta = (0.25 + 4.5 * unit(random)) * kDeg;
+    const double inward = std::numbers::pi * (2.0 * unit(random) - 1.0);
+    const double margin = unit(random) < 0.5 ? 1e-6 : 1e-6 + 0.05 * unit(random);
+    // A source along the face across `inward` (q right of p seen from inside, as on a face,
+    // or left of it), targets in front of it: anywhere, or placed so that one cone's end
+    // (q's turned by +theta, p's by -theta) is `gap` radians past the other's start, with a
+    // long or a short target.
+    const Vec2 along = direction(inward - std::numbers::pi / 2);
+    const Vec2 p = Vec2(coordinate(random), coordinate(random));
+    const Vec2 q = p + (trial % 8 < 4 ? 1.0 : -1.0) * (0.01 + 2.0 * unit(random)) * along;
+    const Vec2 n = direction(inward);
+    const Vec2 a = p + coordinate(random) * along + (coordinate(random) + 5.5) * n;
+    Vec2 b = p + coordinate(random) * along + (coordinate(random) + 5.5) * n;
+    const int mode = trial % 4;
+    const double gap = mode == 0 ? 0.0 : gaps[static_cast<std::size_t>(trial / 4) % std::size(gaps)];
+    if (mode == 1) b = q + (0.1 + 8.0 * unit(random)) * direction(angle_of(a - p) - 2.0 * theta + gap);
+    if (mode == 2) b = p + (0.1 + 8.0 * unit(random)) * direction(angle_of(a - q) + 2.0 * theta + gap);
+    if (mode == 3) b = p + (a - p).norm() * (0.95 + 0.1 * unit(random)) * direction(angle_of(a - q) + 2.0 * theta + gap);
+    const LandingActions landing(inward, theta, margin);
+    const auto fast = landing(p, q, a, b);
+    const auto definition = landing_actions(p, q, a, b, inward, theta, margin);
+    ASSERT_EQ(fast.has_value(), definition.has_value()) << "trial " << trial << " gap " << gap;
+    if (fast) {
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(fast->low), std::bit_cast<std::uint64_t>(definition->low));
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(fast->width), std::bit_cast<std::uint64_t>(definition->width));
+      ++found;
+    } else {
+      ++empty;
+    }
+    const auto from_q = directions_to(q, a, b), from_p = directions_to(p, a, b);
+    if (from_q && from_p) {
+      const bool apart = !intersect({from_q->low + theta, from_q->width}, {from_p->low - theta, from_p->width});
+      cones_apart += apart;
+      near_touching += mode != 0 && std::abs(gap) < 1e-7;
+    }
+  }
+  // Both answers are common, many pairs have cones apart (what the cross products decide)
+  // and many have them within a hair of touching.
+  EXPECT_GT(found, 1000u);
+  EXPECT_GT(empty, 1000u);
+  EXPECT_GT(cones_apart, 5000u);
+  EXPECT_GT(near_touching, 1000u);
 }
 
 TEST(SegmentGraph, EdgesLandInsideTheirTargetsAndDoNotDependOnThreads) {

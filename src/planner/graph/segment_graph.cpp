@@ -105,6 +105,7 @@ std::vector<Edge> SegmentGraph::edges_to(const RayShooter& rays, const StateSegm
   const double sin_spread = std::sin(spread);
   const double inward_angle = angle_of(from.inward);
   const double margin = heading_margin(cs, from);
+  const LandingActions landing(inward_angle, theta_max, margin);
   SafeActionsFrom actions(rays, from, theta_max);
   struct Test {
     std::size_t j;       // target node
@@ -134,7 +135,7 @@ std::vector<Edge> SegmentGraph::edges_to(const RayShooter& rays, const StateSegm
         continue;
       gdir = face.unit();
       if (cross(gdir, from.p - face.a) <= tol || cross(gdir, from.q - face.a) <= tol) continue;
-      if (!landing_actions(from.p, from.q, face.a, face.b, inward_angle, theta_max, margin)) continue;
+      if (!landing(from.p, from.q, face.a, face.b)) continue;
     }
     // The targets' headings (the middles of their landing intervals), then the safe-action
     // test at each: headings up to 1.9 theta_max apart asked first, so that two safe ones
@@ -160,8 +161,7 @@ std::vector<Edge> SegmentGraph::edges_to(const RayShooter& rays, const StateSegm
       if (!subtends_at_least(from.p, a, b, cos_spread, sin_spread) ||
           !subtends_at_least(from.q, a, b, cos_spread, sin_spread))
         continue;
-      const auto interval =
-          landing_actions(from.p, from.q, target.p, target.q, inward_angle, theta_max, margin);
+      const auto interval = landing(from.p, from.q, target.p, target.q);
       if (!interval) continue;
       tests.push_back({j, wrap_angle(interval->middle()), wrap_angle(interval->middle() - inward_angle), std::nullopt});
     }

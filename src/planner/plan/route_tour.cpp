@@ -106,7 +106,15 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
     for (const std::size_t a : lists.arcs[static_cast<std::size_t>(c)])
       if (graph.arcs[a].edge >= 0 && representative[static_cast<std::size_t>(graph.arcs[a].edge)])
         candidates.push_back(static_cast<std::size_t>(graph.arcs[a].edge));
-  std::sort(candidates.begin(), candidates.end());
+  // Longest first, ties by edge index: one sort by (-length, index), a total order (a
+  // stable sort by length of the index-sorted list, reading lengths at random, gave the
+  // same order more slowly).
+  {
+    std::vector<std::pair<double, std::size_t>> by_length(candidates.size());
+    for (std::size_t i = 0; i < candidates.size(); ++i) by_length[i] = {-measures.length[candidates[i]], candidates[i]};
+    std::sort(by_length.begin(), by_length.end());
+    for (std::size_t i = 0; i < candidates.size(); ++i) candidates[i] = by_length[i].second;
+  }
   const double sample_area = in.coverage_grid * in.coverage_grid;
   const double free_area = in.map.environment().area();
   const auto cost = [&](std::size_t e) { return measures.length[e] + kSetupMetres; };
@@ -122,8 +130,6 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
     CoverageTracker scan = in.new_tracker();
     for (const StepRegion& r : fixed) scan.add(r);
     const bool shared_samples = scan.grid().same_samples(tracker.grid());
-    std::stable_sort(candidates.begin(), candidates.end(),
-                     [&](std::size_t a, std::size_t b) { return measures.length[a] > measures.length[b]; });
     std::vector<std::size_t> pool;
     const auto visit = [&](std::size_t i) {
       const StepRegion r = in.regions(candidates[i]);

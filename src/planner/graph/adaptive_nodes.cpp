@@ -375,13 +375,25 @@ std::vector<Node> landing_segments(const RayShooter& rays, const std::vector<Nod
   work();
   for (auto& t : pool) t.join();
 
-  std::vector<Candidate> all;
-  for (auto& v : per_source) all.insert(all.end(), v.begin(), v.end());
-  // One per canonical segment (the best score), then most precise first.
-  std::sort(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) {
+  // One per canonical segment (the best score; candidates with one key differ in score
+  // only), in key order: grouped by primitive first (counting), then each group sorted.
+  std::vector<std::size_t> begins(static_cast<std::size_t>(cs.primitive_count()) + 1, 0);
+  for (const auto& v : per_source)
+    for (const Candidate& c : v) ++begins[static_cast<std::size_t>(c.face) + 1];
+  for (std::size_t f = 1; f < begins.size(); ++f) begins[f] += begins[f - 1];
+  std::vector<Candidate> all(begins.back());
+  {
+    std::vector<std::size_t> at(begins.begin(), begins.end() - 1);
+    for (const auto& v : per_source)
+      for (const Candidate& c : v) all[at[static_cast<std::size_t>(c.face)]++] = c;
+  }
+  const auto by_key = [](const Candidate& a, const Candidate& b) {
     if (a.key() != b.key()) return a.key() < b.key();
     return a.score > b.score;
-  });
+  };
+  for (std::size_t f = 0; f + 1 < begins.size(); ++f)
+    std::sort(all.begin() + static_cast<std::ptrdiff_t>(begins[f]), all.begin() + static_cast<std::ptrdiff_t>(begins[f + 1]),
+              by_key);
   all.erase(std::unique(all.begin(), all.end(), [](const Candidate& a, const Candidate& b) { return a.key() == b.key(); }),
             all.end());
   // Faces and arcs each up to their own limit, faces first; within each, highest score

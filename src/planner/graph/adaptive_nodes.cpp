@@ -366,6 +366,12 @@ std::vector<Node> landing_segments(const RayShooter& rays, const std::vector<Nod
         c.s0 = std::max(0.0, static_cast<double>(c.i0) * unit);
         c.s1 = std::min(g_length, static_cast<double>(c.i1) * unit);
         c.score = holder / length;
+        // Neighbouring headings often land in one canonical segment: only its best score
+        // matters below, so a run of them is kept as one.
+        if (!out.empty() && out.back().key() == c.key()) {
+          out.back().score = std::max(out.back().score, c.score);
+          continue;
+        }
         out.push_back(c);
       }
     }

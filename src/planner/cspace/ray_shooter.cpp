@@ -213,16 +213,21 @@ std::optional<RayHit> RayShooter::shoot(const Vec2& origin, const Vec2& d) const
   thread_local std::vector<std::pair<double, int>> hits;  // (distance, code)
   hits.clear();
   const auto test = [&](int code) {
-    // Candidates are the primitives whose box meets the ray's segment [origin, far].
-    if (!segment_meets_box(origin, d, reach, index_->boxes[slot_of(code, index_->faces)])) return;
+    // A hit must pass both the primitive's own test and its box's (the primitives whose
+    // box meets the ray's segment [origin, far]); both only filter, so for a face the
+    // cheaper own test goes first: most faces near a ray fail it.
     const PrimitiveRef ref = decode(code);
+    const auto meets_box = [&] {
+      return segment_meets_box(origin, d, reach, index_->boxes[slot_of(code, index_->faces)]);
+    };
     double t = 0.0;
     if (ref.is_face()) {
       const auto exit = face_exit(cspace_->faces()[static_cast<std::size_t>(ref.index)], origin, d, tol, -param_slack,
                                   1.0 + param_slack);
-      if (!exit) return;
+      if (!exit || !meets_box()) return;
       t = *exit;
     } else {
+      if (!meets_box()) return;
       const Arc& a = cspace_->arcs()[static_cast<std::size_t>(ref.index)];
       const auto entry = arc_entry(a, origin, d, tol);
       if (!entry) return;

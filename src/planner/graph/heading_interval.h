@@ -26,7 +26,7 @@ std::optional<AngleInterval> intersect(const AngleInterval& i, const AngleInterv
 // point into the target segment [a, b], ignoring obstacles, intersected with the actions
 // whose extremal headings point into C from a face whose inward normal has angle
 // `inward_angle` (radians), with `margin` radians to spare on each side. nullopt when empty.
-// Made once per source face and asked for many targets: pairs whose two cones are apart by
+// Made once per source and asked for many targets: pairs whose two cones are apart by
 // more than about 1e-9 radians are turned down with cross products alone, before any atan2;
 // every answer is landing_actions' below, to the bit.
 class LandingActions {

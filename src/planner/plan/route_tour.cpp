@@ -106,9 +106,7 @@ Route route_tour(const RouteInputs& in, const RouteSettings& settings) {
     for (const std::size_t a : lists.arcs[static_cast<std::size_t>(c)])
       if (graph.arcs[a].edge >= 0 && representative[static_cast<std::size_t>(graph.arcs[a].edge)])
         candidates.push_back(static_cast<std::size_t>(graph.arcs[a].edge));
-  // Longest first, ties by edge index: one sort by (-length, index), a total order (a
-  // stable sort by length of the index-sorted list, reading lengths at random, gave the
-  // same order more slowly).
+  // Longest first, ties by edge index: one sort of (-length, index) pairs, a total order.
   {
     std::vector<std::pair<double, std::size_t>> by_length(candidates.size());
     for (std::size_t i = 0; i < candidates.size(); ++i) by_length[i] = {-measures.length[candidates[i]], candidates[i]};

@@ -272,7 +272,7 @@ TEST(CoverageCandidates, MatchTheirDefinitionByBruteForce) {
       const double theta = theta_deg * kDeg;
       GraphSettings settings;
       settings.kind = adaptive ? GraphKind::kAdaptive : GraphKind::kPaper;
-      settings.adaptive.max_edges = 30000;  // a lower edge limit: fewer landing nodes, so every pair can be asked
+      settings.adaptive.max_edges = 30000;  // fewer landing nodes: every pair of a bucket asked in 2-3 s
       const SegmentGraph g = build_graph(map.rays(), settings, theta, 2);
       const EdgeMeasures measures = measure_edges(g);
       const RouteGraph route(g, map.cspace().tolerance());
